@@ -1,0 +1,5 @@
+"""The command-line interface (``parastiff``)."""
+
+from .main import main
+
+__all__ = ["main"]

@@ -1,0 +1,15 @@
+"""One module per subcommand; each has ``add_parser(subparsers)`` that sets ``handler``."""
+
+from __future__ import annotations
+
+from . import analyze, build, info, models
+
+
+def version() -> str:
+    """The installed parastiff version."""
+    from ... import __version__
+
+    return __version__
+
+
+MODULES = [analyze, info, build, models]

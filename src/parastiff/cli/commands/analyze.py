@@ -1,0 +1,37 @@
+"""``parastiff analyze``: stiffness, deflection, limb forces and VWI at one pose."""
+
+from __future__ import annotations
+
+import argparse
+
+from ... import load
+from ..parsing import parse_pose, parse_vector
+from ..report import stiffness_report
+from .common import add_model_argument, add_pose_wrench_arguments, print_json
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Register the subcommand."""
+    p = sub.add_parser("analyze", help="stiffness matrix, deflection, limb forces, strain energy and VWI at a pose")
+    add_model_argument(p)
+    add_pose_wrench_arguments(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object (always SI units)")
+    p.add_argument("--unit", choices=("m", "mm"), default="m", help="display unit of length for the text report (default m)")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the subcommand."""
+    wrench = parse_vector(args.wrench, 6, "--wrench")
+    mech = load(args.model, sidecar=args.sidecar)
+    cfg = mech.at(mech.home_pose if args.pose is None else parse_pose(args.pose))
+    result = cfg.analyze(wrench)
+    if args.json:
+        payload = result.as_dict()
+        payload["model"] = mech.name
+        payload["pose"] = cfg.pose.as_vector().tolist()
+        payload["units"] = "SI: m, N, N m, rad, J; vwi in 1/J"
+        print_json(payload)
+    else:
+        print(stiffness_report(mech.name, cfg.pose, result, unit=args.unit))
+    return 0

@@ -1,0 +1,36 @@
+"""``parastiff info``: limbs, types, joints and mobility of a model."""
+
+from __future__ import annotations
+
+import argparse
+
+from ... import load
+from .common import add_model_argument, print_json
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Register the subcommand."""
+    p = sub.add_parser("info", help="limbs, limb types, joints and mobility of a model")
+    add_model_argument(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the subcommand."""
+    mech = load(args.model, sidecar=args.sidecar)
+    info = mech.info()
+    if args.json:
+        print_json(info)
+        return 0
+    print(f"model: {info['name']} ({info['source']})")
+    print(f"layout: platform {'on a floating joint' if info['layout'] == 'floating' else 'carried by a limb'}; mobility: {info['mobility']} DOF")
+    pose = info["home_pose"]
+    print(f"home pose: x, y, z = {pose[0]:.6g}, {pose[1]:.6g}, {pose[2]:.6g} m; roll, pitch, yaw = {pose[3]:.6g}, {pose[4]:.6g}, {pose[5]:.6g} rad")
+    for limb in info["limbs"]:
+        joints = ", ".join(f"{j['name']}[{j['role']}{'*' if j['actuated'] else ''}]" for j in limb["joints"])
+        stroke = "fixed length" if limb["stroke"] is None else f"stroke {limb['stroke'][0]:.4g}-{limb['stroke'][1]:.4g} m"
+        closure = f"closure {limb['closure']}" if limb["closure"] else "carries the platform"
+        print(f"  {limb['name']:<8} {limb['type']:<4} home length {limb['home_length']:.4g} m, {stroke}, {closure}: {joints}")
+    print("  (* = actuated joint; roles: U universal, S spherical, P prismatic)")
+    return 0

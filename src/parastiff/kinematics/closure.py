@@ -1,0 +1,210 @@
+"""Closing the loops: platform pose in, joint configuration q out (and the forward problem)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import NDArray
+
+from ..errors import ClosureFailedError, InconsistentPoseError, InvalidInputError, UnreachablePoseError
+from ..spatial import Pose, rotation_vector_to_matrix, rpy_to_matrix
+from ..validation import finite_vector
+from .inverse_geometry import two_axis_angles
+
+if TYPE_CHECKING:
+    from .configuration import Configuration
+    from .limb import Limb
+    from .mechanism import Mechanism
+
+CLOSURE_TOLERANCE = 1e-10
+"""Largest closure residual [m] (and platform pose error [m, rad]) accepted."""
+LENGTH_TOLERANCE = 1e-9
+"""Largest violation [m] of a US limb's fixed length or of a stroke limit accepted."""
+MAX_ITERATIONS = 50
+
+
+def solve_at_pose(mech: Mechanism, values: NDArray[np.float64], given: NDArray[np.bool_]) -> Configuration:
+    """Close every loop of ``mech`` at a platform pose; see :meth:`Mechanism.at`."""
+    from .configuration import Configuration
+
+    if not given.all():
+        values = _complete_pose(mech, values, given)
+    pose = Pose.from_vector(values)
+    rotation, position = pose.rotation, pose.translation
+    _check_limb_lengths(mech, rotation, position, full_pose_given=bool(given.all()))
+    q = _closed_form_start(mech, rotation, position)
+    q = _newton_refine(mech, q, pin.SE3(rotation, position))
+    return Configuration(mech, q, pose)
+
+
+def platform_points(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64]) -> NDArray[np.float64]:
+    """B_i = p + R b_i for every limb (n x 3) [m]."""
+    local = np.array([limb.platform_point_local for limb in mech.limbs])
+    return position + local @ rotation.T
+
+
+def _check_limb_lengths(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64], full_pose_given: bool) -> None:
+    lengths = np.linalg.norm(platform_points(mech, rotation, position) - np.array([limb.base_point for limb in mech.limbs]), axis=1)
+    for limb, length in zip(mech.limbs, lengths, strict=True):
+        stroke = mech.stroke(limb.name)
+        if stroke is None:
+            if abs(length - limb.home_length) > LENGTH_TOLERANCE:
+                error = InconsistentPoseError if full_pose_given and mech.mobility < 6 else UnreachablePoseError
+                raise error(
+                    f"limb {limb.name} ({limb.type}) would need length {length:.6g} m at this pose, "
+                    f"but its length is fixed at {limb.home_length:.6g} m"
+                    + ("; give only the coordinates the mechanism can move in and let the rest be solved" if error is InconsistentPoseError else "")
+                )
+        elif not (stroke[0] - LENGTH_TOLERANCE <= length <= stroke[1] + LENGTH_TOLERANCE):
+            raise UnreachablePoseError(
+                f"limb {limb.name} ({limb.type}) would need length {length:.6g} m, outside its stroke [{stroke[0]:.6g}, {stroke[1]:.6g}] m"
+            )
+
+
+def _complete_pose(mech: Mechanism, values: NDArray[np.float64], given: NDArray[np.bool_]) -> NDArray[np.float64]:
+    """Solve the pose coordinates not given so that every US limb keeps its length."""
+    fixed = [i for i, limb in enumerate(mech.limbs) if not limb.actuated]
+    free = np.flatnonzero(~given)
+    if len(free) > len(fixed):
+        raise InvalidInputError(
+            f"{mech.name} has {mech.mobility} DOF: give at least {6 - len(fixed)} of the pose coordinates "
+            f"x, y, z, roll, pitch, yaw ({int(given.sum())} given)"
+        )
+    anchors = np.array([mech.limbs[i].base_point for i in fixed])
+    local = np.array([mech.limbs[i].platform_point_local for i in fixed])
+    targets = np.array([mech.limbs[i].home_length for i in fixed])
+
+    def residual(x: NDArray[np.float64]) -> NDArray[np.float64]:
+        b = x[:3] + local @ rpy_to_matrix(x[3:]).T
+        return np.linalg.norm(b - anchors, axis=1) - targets
+
+    x = values.copy()
+    for _ in range(MAX_ITERATIONS):
+        r = residual(x)
+        if np.abs(r).max() < 1e-14:
+            break
+        jac = np.empty((len(fixed), len(free)))
+        for k, i in enumerate(free):
+            step = np.zeros(6)
+            step[i] = 1e-7
+            jac[:, k] = (residual(x + step) - residual(x - step)) / 2e-7
+        x[free] -= np.linalg.lstsq(jac, r, rcond=None)[0]
+    return x
+
+
+def _closed_form_start(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64]) -> NDArray[np.float64]:
+    model = mech.model
+    q = pin.neutral(model)
+    if mech.free_flyer_id is not None:
+        ff = mech.free_flyer_id
+        frame = model.frames[mech.platform_frame_id]
+        o_m_joint = pin.SE3(rotation, position) * frame.placement.inverse()
+        q[model.joints[ff].idx_q : model.joints[ff].idx_q + 7] = pin.SE3ToXYZQUAT(model.jointPlacements[ff].inverse() * o_m_joint)
+    targets = platform_points(mech, rotation, position)
+    for limb, target in zip(mech.limbs, targets, strict=True):
+        _limb_start(mech, limb, target, q)
+    return q
+
+
+def _limb_start(mech: Mechanism, limb: Limb, target: NDArray[np.float64], q: NDArray[np.float64]) -> None:
+    """Closed-form joint coordinates of one limb reaching ``target`` (written into q)."""
+    base = limb.groups[0]
+    home_b = mech.home_pose.rotation @ limb.platform_point_local + mech.home_pose.translation
+    home_dir = (home_b - limb.base_point) / limb.home_length
+    need = target - limb.base_point
+    length = float(np.linalg.norm(need))
+    axes = [j.direction for j in base.joints]
+    if base.kind == "S":
+        order = np.argsort([abs(a @ home_dir) for a in axes])[:2]
+        chosen = sorted(int(i) for i in order)
+    else:
+        chosen = [0, 1]
+    angles = two_axis_angles(axes[chosen[0]], axes[chosen[1]], home_dir, need / length)
+    if angles is not None:
+        for index, angle in zip(chosen, angles, strict=True):
+            q[mech.model.joints[base.joints[index].joint_id].idx_q] = angle
+    if limb.actuated_joint_id is not None:
+        q[mech.model.joints[limb.actuated_joint_id].idx_q] = length - limb.home_length
+
+
+def _newton_refine(mech: Mechanism, q: NDArray[np.float64], target: pin.SE3) -> NDArray[np.float64]:
+    """Drive the closure residuals (and, for a hanging platform, the pose error) to zero."""
+    model, data = mech.model, mech.data
+    cms, cds = mech.constraint_models, mech.constraint_datas
+    free_v = _free_velocity_indices(mech)
+    hanging = mech.free_flyer_id is None
+    residual = np.inf
+    for _ in range(MAX_ITERATIONS):
+        pin.forwardKinematics(model, data, q)
+        blocks, rows = [], []
+        for cm, cd in zip(cms, cds, strict=True):
+            cm.calc(model, data, cd)
+            blocks.append(cd.oMc1.translation - cd.oMc2.translation)
+        if hanging:
+            pin.updateFramePlacement(model, data, mech.platform_frame_id)
+            blocks.append(-pin.log6(data.oMf[mech.platform_frame_id].actInv(target)).vector)
+        r = np.concatenate(blocks) if blocks else np.zeros(0)
+        residual = float(np.abs(r).max()) if r.size else 0.0
+        if residual < 0.01 * CLOSURE_TOLERANCE:
+            return q
+        pin.computeJointJacobians(model, data, q)
+        if len(cms):
+            jc = pin.getConstraintsJacobian(model, data, cms, cds)
+            for k, cd in enumerate(cds):
+                rows.append(cd.oMc1.rotation @ jc[3 * k : 3 * k + 3])
+        if hanging:
+            rows.append(pin.getFrameJacobian(model, data, mech.platform_frame_id, pin.ReferenceFrame.LOCAL))
+        jac = np.vstack(rows)[:, free_v]
+        step = np.zeros(model.nv)
+        step[free_v] = -np.linalg.lstsq(jac, r, rcond=None)[0]
+        q = pin.integrate(model, q, step)
+    if residual < CLOSURE_TOLERANCE:
+        return q
+    raise ClosureFailedError(f"{mech.name}: loop closure did not converge (largest residual {residual:.3g} m after {MAX_ITERATIONS} iterations)")
+
+
+def _free_velocity_indices(mech: Mechanism) -> NDArray[np.intp]:
+    model = mech.model
+    mask = np.ones(model.nv, dtype=bool)
+    if mech.free_flyer_id is not None:
+        iv = model.joints[mech.free_flyer_id].idx_v
+        mask[iv : iv + 6] = False
+    return np.flatnonzero(mask)
+
+
+def solve_forward(mech: Mechanism, actuator_lengths: Mapping[str, float] | Sequence[float], start: Pose) -> Configuration:
+    """Platform pose from actuator lengths by Newton's method on the limb lengths."""
+    actuated = [limb for limb in mech.limbs if limb.actuated]
+    if isinstance(actuator_lengths, Mapping):
+        unknown = set(actuator_lengths) - {limb.name for limb in actuated}
+        missing = {limb.name for limb in actuated} - set(actuator_lengths)
+        if unknown or missing:
+            raise InvalidInputError(
+                f"actuator lengths must name each actuated limb once ({', '.join(l.name for l in actuated)}); "
+                f"unknown: {', '.join(sorted(unknown)) or 'none'}, missing: {', '.join(sorted(missing)) or 'none'}"
+            )
+        wanted = finite_vector([actuator_lengths[limb.name] for limb in actuated], len(actuated), "actuator lengths")
+    else:
+        wanted = finite_vector(actuator_lengths, len(actuated), f"actuator lengths ({len(actuated)} actuated limbs)")
+    targets = np.array([wanted[actuated.index(limb)] if limb.actuated else limb.home_length for limb in mech.limbs])
+    anchors = np.array([limb.base_point for limb in mech.limbs])
+    local = np.array([limb.platform_point_local for limb in mech.limbs])
+    rotation, position = start.rotation, start.translation
+    for _ in range(MAX_ITERATIONS):
+        b_rel = local @ rotation.T
+        legs = position + b_rel - anchors
+        lengths = np.linalg.norm(legs, axis=1)
+        r = lengths - targets
+        if np.abs(r).max() < 1e-13:
+            break
+        s = legs / lengths[:, None]
+        jac = np.hstack([s, np.cross(b_rel, s)])  # rows: (s_i; b_i x s_i)^T
+        step = -np.linalg.lstsq(jac, r, rcond=None)[0]
+        position = position + step[:3]
+        rotation = rotation_vector_to_matrix(step[3:]) @ rotation
+    else:
+        raise ClosureFailedError(f"{mech.name}: forward kinematics did not converge from the start pose (residual {np.abs(r).max():.3g} m)")
+    return solve_at_pose(mech, Pose.from_matrix(rotation, position).as_vector(), np.ones(6, dtype=bool))

@@ -1,0 +1,125 @@
+"""Joint axes read off a Pinocchio model, and their grouping into U, S and P joints."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import NDArray
+
+REVOLUTE_KINDS = ("JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned")
+PRISMATIC_KINDS = ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned")
+
+AXIS_MEET_TOLERANCE = 1e-9
+"""Distance [m] under which joint axes count as passing through one point."""
+
+
+@dataclass(frozen=True)
+class JointAxis:
+    """One 1-DOF joint of a limb at the model's zero configuration (base frame).
+
+    Attributes:
+        joint_id: Pinocchio joint index.
+        name: joint name.
+        kind: "R" (revolute) or "P" (prismatic).
+        direction: unit axis direction.
+        point: a point of the axis line [m] (the joint origin).
+    """
+
+    joint_id: int
+    name: str
+    kind: str
+    direction: NDArray[np.float64]
+    point: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class JointGroup:
+    """Consecutive joints acting as one: "U" (2 R), "S" (3 R), "R" (1 R), "P", or "S*" (other R runs)."""
+
+    kind: str
+    joints: tuple[JointAxis, ...]
+    centre: NDArray[np.float64] | None
+
+    @property
+    def joint_ids(self) -> tuple[int, ...]:
+        """Pinocchio joint indices of the group."""
+        return tuple(j.joint_id for j in self.joints)
+
+
+def joint_kind(model: pin.Model, joint_id: int) -> str | None:
+    """"R", "P" or None for a joint that is neither a 1-DOF revolute nor prismatic joint."""
+    short = model.joints[joint_id].shortname()
+    if short in REVOLUTE_KINDS:
+        return "R"
+    if short in PRISMATIC_KINDS:
+        return "P"
+    return None
+
+
+def joint_axis(model: pin.Model, data: pin.Data, joint_id: int) -> JointAxis:
+    """The axis of a 1-DOF joint at the configuration held in ``data`` (after forward kinematics)."""
+    kind = joint_kind(model, joint_id)
+    assert kind is not None
+    motion = model.joints[joint_id]
+    placement = data.oMi[joint_id]
+    # The joint's motion subspace in its own frame, from a unit velocity.
+    local = _local_axis(motion)
+    direction = placement.rotation @ local
+    return JointAxis(joint_id, model.names[joint_id], kind, direction / np.linalg.norm(direction), placement.translation.copy())
+
+
+def _local_axis(joint: pin.JointModel) -> NDArray[np.float64]:
+    short = joint.shortname()
+    if short.endswith("Unaligned"):
+        return np.asarray(joint.extract().axis, dtype=np.float64).copy()
+    return np.eye(3)["XYZ".index(short[-1])]
+
+
+def common_point(axes: tuple[JointAxis, ...]) -> tuple[NDArray[np.float64], float]:
+    """Least-squares point nearest to every axis line, and its largest distance to one [m]."""
+    a = np.zeros((3, 3))
+    b = np.zeros(3)
+    projectors = []
+    for axis in axes:
+        p = np.eye(3) - np.outer(axis.direction, axis.direction)
+        projectors.append(p)
+        a += p
+        b += p @ axis.point
+    point = np.linalg.lstsq(a, b, rcond=None)[0]
+    distance = max(float(np.linalg.norm(p @ (point - axis.point))) for p, axis in zip(projectors, axes, strict=True))
+    return point, distance
+
+
+def group_joints(axes: list[JointAxis]) -> list[JointGroup]:
+    """Group a base-to-tip list of joint axes: runs of revolute joints become U or S."""
+    groups: list[JointGroup] = []
+    run: list[JointAxis] = []
+
+    def close_run() -> None:
+        if not run:
+            return
+        groups.extend(_revolute_groups(tuple(run)))
+        run.clear()
+
+    for axis in axes:
+        if axis.kind == "R":
+            run.append(axis)
+        else:
+            close_run()
+            groups.append(JointGroup("P", (axis,), None))
+    close_run()
+    return groups
+
+
+def _revolute_groups(run: tuple[JointAxis, ...]) -> list[JointGroup]:
+    if len(run) in (2, 3):
+        centre, distance = common_point(run)
+        directions = np.array([a.direction for a in run])
+        independent = np.linalg.matrix_rank(directions, tol=1e-6) == len(run)
+        if distance < AXIS_MEET_TOLERANCE and independent:
+            return [JointGroup("U" if len(run) == 2 else "S", run, centre)]
+    if len(run) == 1:
+        return [JointGroup("R", run, None)]
+    return [JointGroup(f"{len(run)}R", run, None)]

@@ -1,0 +1,88 @@
+"""A limb of a loaded mechanism: its joints, their roles, its type and its elastic data."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import LimbTypeError
+from ..stiffness.compliance import RodElasticity
+from .joints import JointGroup
+
+SUPPORTED_TYPES = ("US", "UPS", "SS", "SPS")
+"""Limb types parastiff analyses: a universal or spherical base joint, an optional
+actuated prismatic joint, and a spherical platform joint (closure or in the tree)."""
+
+
+@dataclass(frozen=True)
+class Limb:
+    """One limb, from the base to the platform.
+
+    Attributes:
+        name: limb name from the model.
+        type: "US", "UPS", "SS" or "SPS", inferred from the joints.
+        groups: the limb's joints from base to tip, grouped into U, S and P joints.
+        closure_index: index of its loop closure among the mechanism's closures, or
+            None for the limb that carries the platform in the tree.
+        end_frame_id: Pinocchio frame at the platform joint centre on the limb's last
+            link (the closure point, or the platform reference for the carrier).
+        base_point: A, the base joint centre in the base frame [m] (fixed).
+        platform_point_local: B in the platform reference frame [m].
+        home_length: |B - A| in the model's zero configuration [m].
+        rod: elastic data of the rod.
+    """
+
+    name: str
+    type: str
+    groups: tuple[JointGroup, ...]
+    closure_index: int | None
+    end_frame_id: int
+    base_point: NDArray[np.float64]
+    platform_point_local: NDArray[np.float64]
+    home_length: float
+    rod: RodElasticity
+
+    @property
+    def joint_ids(self) -> tuple[int, ...]:
+        """Pinocchio joint indices of the limb's tree joints, base to tip."""
+        return tuple(j for g in self.groups for j in g.joint_ids)
+
+    @property
+    def actuated_joint_id(self) -> int | None:
+        """The prismatic (actuated) joint, or None for a limb of constant length."""
+        for group in self.groups:
+            if group.kind == "P":
+                return group.joint_ids[0]
+        return None
+
+    @property
+    def actuated(self) -> bool:
+        """Whether the limb has an actuated joint."""
+        return self.actuated_joint_id is not None
+
+    @property
+    def carries_platform(self) -> bool:
+        """Whether the platform hangs from this limb in the URDF tree."""
+        return self.closure_index is None
+
+
+def infer_limb_type(name: str, groups: list[JointGroup], closed_by_sphere: bool) -> str:
+    """Name the limb type from its joint groups, or raise :class:`LimbTypeError`.
+
+    Args:
+        name: limb name for the message.
+        groups: the limb's tree joints, grouped, base to tip.
+        closed_by_sphere: whether a spherical loop closure ends the limb.
+    """
+    letters = [g.kind for g in groups] + (["S"] if closed_by_sphere else [])
+    found = "".join(letters) if all(len(k) == 1 for k in letters) else "-".join(letters)
+    if found in SUPPORTED_TYPES:
+        return found
+    described = ", ".join(f"{j.name} ({'revolute' if j.kind == 'R' else 'prismatic'})" for g in groups for j in g.joints)
+    closure = " + spherical closure" if closed_by_sphere else ""
+    raise LimbTypeError(
+        f"limb {name}: its joints {described}{closure} form {found}, which is neither US nor UPS "
+        f"(supported: {', '.join(SUPPORTED_TYPES)}; a U joint is two revolute joints with intersecting axes, an S joint three)"
+    )

@@ -1,0 +1,253 @@
+"""Loading a US/UPS URDF (with its extension or a TOML sidecar) into a Mechanism."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from ..errors import AssemblyError, ModelFormatError, ModelTopologyError
+from ..modelfile import ModelExtension, has_extension, parse_urdf_xml, read_extension, read_sidecar
+from ..modelfile.spec import LimbSpec
+from ..stiffness.compliance import RodElasticity
+from .joints import JointGroup, group_joints, joint_axis, joint_kind
+from .limb import Limb, infer_limb_type
+from .mechanism import Mechanism
+
+ASSEMBLY_TOLERANCE = 1e-6
+"""Largest gap [m] allowed between the two points of a closure at the zero configuration."""
+
+PLATFORM_FRAME = "parastiff_platform_reference"
+
+
+def load_mechanism(path: str | Path, sidecar: str | Path | None = None, name: str | None = None) -> Mechanism:
+    """Load a URDF file into a :class:`Mechanism`.
+
+    Args:
+        path: the URDF file.
+        sidecar: a TOML file with the extension's content, for a URDF without
+            extension elements. By default ``<stem>.parastiff.toml`` beside the URDF
+            is used when it exists.
+        name: the mechanism's name (default: the file's stem).
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ModelFormatError(f"{path}: cannot read model file: {exc.strerror or exc}") from exc
+    if sidecar is None:
+        default = path.with_name(path.stem + ".parastiff.toml")
+        sidecar = default if default.exists() else None
+    return load_mechanism_from_string(text, source=str(path), sidecar=sidecar, name=name or path.stem)
+
+
+def load_mechanism_from_string(text: str, source: str = "<string>", sidecar: str | Path | None = None, name: str = "mechanism") -> Mechanism:
+    """Load URDF text (see :func:`load_mechanism`)."""
+    robot = parse_urdf_xml(text, source)
+    if sidecar is not None:
+        if has_extension(robot):
+            raise ModelFormatError(f"{source}: has extension elements and a sidecar {sidecar} was given too; use one of them")
+        extension = read_sidecar(Path(sidecar))
+    elif has_extension(robot):
+        extension = read_extension(robot, source)
+    else:
+        raise ModelFormatError(f"{source}: no <loop_closure>/<limb>/<platform> elements and no sidecar .parastiff.toml; see docs/model-format.md")
+    try:
+        model = pin.buildModelFromXML(text)
+    except (RuntimeError, ValueError) as exc:
+        raise ModelFormatError(f"{source}: Pinocchio cannot read the URDF: {exc}") from exc
+    return _assemble(model, extension, source, name)
+
+
+def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: str) -> Mechanism:
+    links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+
+    def body(link: str, where: str) -> pin.Frame:
+        if not model.existBodyName(link):
+            raise ModelTopologyError(f"{source}: {where} names link {link!r}, which is not in the URDF; links: {', '.join(links)}")
+        return model.frames[model.getBodyId(link)]
+
+    platform_body = body(extension.platform.link, "<platform>")
+    platform_joint = platform_body.parentJoint
+    ref_placement = platform_body.placement * pin.SE3(np.eye(3), np.array(extension.platform.point))
+    platform_frame = model.addFrame(pin.Frame(PLATFORM_FRAME, platform_joint, ref_placement, pin.FrameType.OP_FRAME), False)
+
+    _check_limb_names(extension, source)
+    constraint_models = pin.StdVec_RigidConstraintModel()
+    closure_order = {}
+    for closure in extension.closures:
+        where = f'<loop_closure name="{closure.name}">'
+        link1 = body(closure.link1, where + " <link1>")
+        link2 = body(closure.link2, where + " <link2>")
+        if link2.parentJoint != platform_joint:
+            raise ModelTopologyError(f"{source}: {where}: link2 {closure.link2!r} is not rigidly attached to the platform link {extension.platform.link!r}")
+        placement1 = link1.placement * pin.SE3(np.eye(3), np.array(closure.point1))
+        placement2 = link2.placement * pin.SE3(np.eye(3), np.array(closure.point2))
+        cm = pin.RigidConstraintModel(pin.ContactType.CONTACT_3D, model, link1.parentJoint, placement1, link2.parentJoint, placement2, pin.ReferenceFrame.LOCAL)
+        cm.name = closure.name
+        closure_order[closure.name] = len(constraint_models)
+        constraint_models.append(cm)
+
+    data = model.createData()
+    q0 = pin.neutral(model)
+    pin.forwardKinematics(model, data, q0)
+    free_flyers = [j for j in range(1, model.njoints) if model.joints[j].shortname() == "JointModelFreeFlyer"]
+
+    limbs = []
+    used_joints: dict[int, str] = {}
+    for spec in extension.limbs:
+        limb, end_frame_spec = _limb(model, data, spec, extension, closure_order, platform_joint, free_flyers, source)
+        for j in limb.joint_ids:
+            if j in used_joints:
+                raise ModelTopologyError(f"{source}: joint {model.names[j]!r} is on the paths of both limbs {used_joints[j]} and {spec.name}")
+            used_joints[j] = spec.name
+        limb = _with_end_frame(model, limb, end_frame_spec)
+        limbs.append(limb)
+    unused = set(closure_order) - {s.closure for s in extension.limbs}
+    if unused:
+        raise ModelTopologyError(f"{source}: closures {', '.join(sorted(unused))} close no limb; every <loop_closure> needs a <limb closure=...>")
+
+    carriers = [limb for limb in limbs if limb.carries_platform]
+    if platform_joint in free_flyers:
+        if carriers:
+            raise ModelTopologyError(f"{source}: the platform is on a floating joint, so no limb may carry it (limb {carriers[0].name})")
+        layout = "floating"
+    elif len(carriers) == 1 and platform_joint in carriers[0].joint_ids:
+        layout = "hanging"
+    else:
+        raise ModelTopologyError(
+            f"{source}: the platform link {extension.platform.link!r} must sit on a floating joint under the base, "
+            "or at the end of exactly one limb with carries_platform=\"true\""
+        )
+    stray = set(range(1, model.njoints)) - set(used_joints) - set(free_flyers if layout == "floating" else [])
+    if stray:
+        raise ModelTopologyError(f"{source}: joints {', '.join(model.names[j] for j in sorted(stray))} belong to no limb")
+
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q0)
+    for index, cm in enumerate(constraint_models):
+        gap = _closure_gap(model, data, cm)
+        if gap > ASSEMBLY_TOLERANCE:
+            raise AssemblyError(
+                f"{source}: closure {extension.closures[index].name}: its two points are {gap:.6g} m apart at the zero configuration "
+                f"(at most {ASSEMBLY_TOLERANCE:g} m); the URDF must be assembled at q = 0"
+            )
+    home = data.oMf[platform_frame]
+    limbs = [_with_home_geometry(limb, data, home) for limb in limbs]
+    return Mechanism(
+        name=name,
+        source=source,
+        model=model,
+        extension=extension,
+        constraint_models=constraint_models,
+        platform_frame_id=platform_frame,
+        free_flyer_id=platform_joint if layout == "floating" else None,
+        limbs=tuple(limbs),
+    )
+
+
+def _check_limb_names(extension: ModelExtension, source: str) -> None:
+    names = [s.name for s in extension.limbs]
+    if not names:
+        raise ModelTopologyError(f"{source}: no <limb> elements; a mechanism needs at least one limb")
+    dup = {n for n in names if names.count(n) > 1}
+    if dup:
+        raise ModelTopologyError(f"{source}: limb names must be unique, repeated: {', '.join(sorted(dup))}")
+    closures = [c.name for c in extension.closures]
+    for spec in extension.limbs:
+        if spec.closure is not None and spec.closure not in closures:
+            raise ModelTopologyError(
+                f'{source}: <limb name="{spec.name}">: attribute closure names {spec.closure!r}, which is not a <loop_closure>; closures: {", ".join(closures) or "none"}'
+            )
+    used = [s.closure for s in extension.limbs if s.closure is not None]
+    dup = {c for c in used if used.count(c) > 1}
+    if dup:
+        raise ModelTopologyError(f"{source}: closures {', '.join(sorted(dup))} close more than one limb")
+
+
+def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint, free_flyers, source):  # type: ignore[no-untyped-def]
+    if spec.closure is not None:
+        closure = extension.closure(spec.closure)
+        end_body = model.frames[model.getBodyId(closure.link1)]
+        end_point = np.array(closure.point1)
+    else:
+        end_body = model.frames[model.getBodyId(extension.platform.link)]
+        end_point = None
+    path = []
+    j = end_body.parentJoint
+    while j != 0:
+        path.append(j)
+        j = model.parents[j]
+    path.reverse()
+    where = f"limb {spec.name}"
+    if spec.closure is not None and platform_joint in path:
+        raise ModelTopologyError(f"{source}: {where}: its closure link {end_body.name!r} lies beyond the platform in the tree")
+    for j in path:
+        if j in free_flyers:
+            raise ModelTopologyError(f"{source}: {where}: the floating joint {model.names[j]!r} is on its path from the base")
+        if joint_kind(model, j) is None:
+            short = model.joints[j].shortname()
+            hint = " (URDF 'continuous' loads with two coordinates: use 'revolute' with wide limits)" if "Unbounded" in short else ""
+            raise ModelTopologyError(f"{source}: {where}: joint {model.names[j]!r} is a {short}; limbs take 1-DOF revolute and prismatic joints{hint}")
+    if not path:
+        raise ModelTopologyError(f"{source}: {where}: link {end_body.name!r} has no joints between it and the base")
+    groups = group_joints([joint_axis(model, data, j) for j in path])
+    limb_type = infer_limb_type(spec.name, groups, closed_by_sphere=spec.closure is not None)
+    if groups[0].kind not in ("U", "S"):
+        raise ModelTopologyError(f"{source}: {where}: its first joint must be a U or S joint at the base")
+    if spec.closure is None:
+        tip = groups[-1]
+        assert tip.centre is not None
+        oMi = data.oMi[platform_joint]
+        end_joint, end_local = platform_joint, oMi.actInv(tip.centre)
+    else:
+        end_joint, end_local = end_body.parentJoint, end_body.placement.act(end_point)
+    rod = RodElasticity(
+        young=spec.material.young,
+        area=spec.section.area,
+        shear=spec.material.shear,
+        second_moment=spec.section.second_moment,
+        torsion_constant=spec.section.torsion_constant,
+    )
+    limb = Limb(
+        name=spec.name,
+        type=limb_type,
+        groups=tuple(groups),
+        closure_index=None if spec.closure is None else closure_order[spec.closure],
+        end_frame_id=-1,
+        base_point=np.asarray(groups[0].centre, dtype=np.float64).copy(),
+        platform_point_local=np.zeros(3),
+        home_length=0.0,
+        rod=rod,
+    )
+    return limb, (end_joint, end_local)
+
+
+def _with_end_frame(model: pin.Model, limb: Limb, end: tuple[int, np.ndarray]) -> Limb:
+    joint, local = end
+    frame = model.addFrame(pin.Frame(f"parastiff_{limb.name}_platform_joint", joint, pin.SE3(np.eye(3), np.asarray(local)), pin.FrameType.OP_FRAME), False)
+    return _replace(limb, end_frame_id=frame)
+
+
+def _with_home_geometry(limb: Limb, data: pin.Data, home: pin.SE3) -> Limb:
+    b = data.oMf[limb.end_frame_id].translation
+    return _replace(
+        limb,
+        platform_point_local=home.actInv(b).copy(),
+        home_length=float(np.linalg.norm(b - limb.base_point)),
+    )
+
+
+def _replace(limb: Limb, **changes: object) -> Limb:
+    return replace(limb, **changes)  # type: ignore[arg-type]
+
+
+def _closure_gap(model: pin.Model, data: pin.Data, cm: pin.RigidConstraintModel) -> float:
+    p1 = data.oMi[cm.joint1_id].act(cm.joint1_placement.translation)
+    p2 = data.oMi[cm.joint2_id].act(cm.joint2_placement.translation)
+    return float(np.linalg.norm(p1 - p2))
+
+
+__all__ = ["JointGroup", "load_mechanism", "load_mechanism_from_string"]

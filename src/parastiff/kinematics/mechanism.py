@@ -1,0 +1,187 @@
+"""A loaded US/UPS mechanism: Pinocchio model, closures and limbs."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import pinocchio as pin
+from numpy.typing import ArrayLike, NDArray
+
+from ..modelfile import ModelExtension
+from ..spatial import Pose
+from .limb import Limb
+
+if TYPE_CHECKING:
+    from .configuration import Configuration
+
+POSE_COORDINATES = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
+@dataclass(eq=False)
+class Mechanism:
+    """A US/UPS parallel manipulator loaded from a model file.
+
+    Build one with :func:`parastiff.load`. ``mech.at(pose)`` closes the loops at a
+    platform pose and returns a :class:`~parastiff.Configuration`.
+
+    Attributes:
+        name: model name.
+        source: where the model came from.
+        model: the Pinocchio model (with parastiff's frames added).
+        extension: closures, limbs and platform reference as read from the file.
+        constraint_models: the loop closures as Pinocchio 3-D point constraints.
+        platform_frame_id: Pinocchio frame of the platform reference point.
+        free_flyer_id: joint index of the platform's floating joint, or None when the
+            platform hangs from the end of a limb.
+        limbs: the limbs, in file order.
+    """
+
+    name: str
+    source: str
+    model: pin.Model
+    extension: ModelExtension
+    constraint_models: Any
+    platform_frame_id: int
+    free_flyer_id: int | None
+    limbs: tuple[Limb, ...]
+    data: pin.Data = field(init=False, repr=False)
+    constraint_datas: Any = field(init=False, repr=False)
+    home_pose: Pose = field(init=False)
+    characteristic_length: float = field(init=False)
+    _mobility: int | None = field(init=False, default=None, repr=False)
+
+    def __post_init__(self) -> None:
+        self.data = self.model.createData()
+        self.constraint_datas = pin.StdVec_RigidConstraintData()
+        for cm in self.constraint_models:
+            self.constraint_datas.append(cm.createData())
+        pin.framesForwardKinematics(self.model, self.data, pin.neutral(self.model))
+        home = self.data.oMf[self.platform_frame_id]
+        self.home_pose = Pose.from_matrix(home.rotation, home.translation)
+        radii = [float(np.linalg.norm(limb.platform_point_local)) for limb in self.limbs]
+        self.characteristic_length = max(float(np.mean(radii)), 1e-3)
+
+    @property
+    def layout(self) -> str:
+        """"floating" (platform on a floating joint) or "hanging" (carried by one limb)."""
+        return "floating" if self.free_flyer_id is not None else "hanging"
+
+    @property
+    def limb_names(self) -> tuple[str, ...]:
+        """Limb names in file order."""
+        return tuple(limb.name for limb in self.limbs)
+
+    def limb(self, name: str) -> Limb:
+        """The limb called ``name``."""
+        for limb in self.limbs:
+            if limb.name == name:
+                return limb
+        raise KeyError(f"no limb {name!r}; limbs: {', '.join(self.limb_names)}")
+
+    @property
+    def mobility(self) -> int:
+        """Degrees of freedom of the platform: 6 minus the rank of the constraint wrenches at home."""
+        if self._mobility is None:
+            self._mobility = self.home().mobility
+        return self._mobility
+
+    def home(self) -> Configuration:
+        """The configuration of the model's zero joint coordinates."""
+        from .configuration import Configuration
+
+        return Configuration(self, pin.neutral(self.model), self.home_pose)
+
+    def at(self, pose: Pose | ArrayLike | Mapping[str, float]) -> Configuration:
+        """Close every loop at a platform pose.
+
+        Args:
+            pose: a :class:`Pose`, six numbers ``[x, y, z, roll, pitch, yaw]`` [m, rad]
+                (URDF roll-pitch-yaw of the platform frame, position of the platform
+                reference point in the base frame), or a mapping of some of those
+                names to values for a mechanism with fewer than six DOF (the others
+                are solved, starting from the home pose).
+
+        Raises:
+            UnreachablePoseError: a limb's stroke or fixed length does not allow the pose.
+            InconsistentPoseError: a full pose violates the constraints of a
+                mechanism with fewer than six DOF.
+            ClosureFailedError: the residual stayed above 1e-10 m.
+        """
+        from .closure import solve_at_pose
+
+        values, given = _pose_request(pose, self.home_pose)
+        return solve_at_pose(self, values, given)
+
+    def forward(self, actuator_lengths: Mapping[str, float] | Sequence[float], initial: Pose | ArrayLike | None = None) -> Configuration:
+        """Forward kinematics: actuator lengths |A_i B_i| [m] in, closed configuration out.
+
+        Args:
+            actuator_lengths: one length per actuated limb, in limb order, or a
+                mapping of actuated limb names to lengths.
+            initial: where the Newton iteration starts (default: the home pose).
+        """
+        from .closure import solve_forward
+
+        start = self.home_pose if initial is None else (initial if isinstance(initial, Pose) else Pose.from_vector(initial))
+        return solve_forward(self, actuator_lengths, start)
+
+    def info(self) -> dict[str, Any]:
+        """Summary of the mechanism: limbs, types, joints, mobility (JSON-ready)."""
+        return {
+            "name": self.name,
+            "source": self.source,
+            "layout": self.layout,
+            "mobility": self.mobility,
+            "platform_link": self.extension.platform.link,
+            "platform_point": list(self.extension.platform.point),
+            "home_pose": self.home_pose.as_vector().tolist(),
+            "limbs": [
+                {
+                    "name": limb.name,
+                    "type": limb.type,
+                    "joints": [
+                        {"name": self.model.names[j], "role": g.kind, "actuated": j == limb.actuated_joint_id}
+                        for g in limb.groups
+                        for j in g.joint_ids
+                    ],
+                    "closure": None if limb.closure_index is None else self.extension.closures[limb.closure_index].name,
+                    "home_length": limb.home_length,
+                    "stroke": self.stroke(limb.name),
+                    "area": limb.rod.area,
+                    "young": limb.rod.young,
+                }
+                for limb in self.limbs
+            ],
+        }
+
+    def stroke(self, limb_name: str) -> list[float] | None:
+        """[min, max] length |A B| [m] that the limb's prismatic limits allow, or None (US)."""
+        limb = self.limb(limb_name)
+        j = limb.actuated_joint_id
+        if j is None:
+            return None
+        iq = self.model.joints[j].idx_q
+        return [limb.home_length + float(self.model.lowerPositionLimit[iq]), limb.home_length + float(self.model.upperPositionLimit[iq])]
+
+
+def _pose_request(pose: Pose | ArrayLike | Mapping[str, float], home: Pose) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    from ..errors import InvalidInputError
+    from ..validation import finite_vector
+
+    if isinstance(pose, Pose):
+        return pose.as_vector(), np.ones(6, dtype=bool)
+    if isinstance(pose, Mapping):
+        unknown = set(pose) - set(POSE_COORDINATES)
+        if unknown:
+            raise InvalidInputError(f"unknown pose coordinates {', '.join(sorted(unknown))}; use {', '.join(POSE_COORDINATES)}")
+        values = home.as_vector()
+        given = np.zeros(6, dtype=bool)
+        for k, v in pose.items():
+            i = POSE_COORDINATES.index(k)
+            values[i] = finite_vector([v], 1, f"pose coordinate {k}")[0]
+            given[i] = True
+        return values, given
+    return finite_vector(pose, 6, "pose"), np.ones(6, dtype=bool)

@@ -1,0 +1,116 @@
+"""Result records of a stiffness analysis: read-only arrays, SI units."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+Vector = NDArray[np.float64]
+
+
+def read_only(array: NDArray[Any]) -> NDArray[Any]:
+    """Return a read-only copy of ``array``."""
+    out = np.array(array, dtype=np.float64, copy=True)
+    out.setflags(write=False)
+    return out
+
+
+@dataclass(frozen=True)
+class LimbResult:
+    """One limb under the analysed wrench.
+
+    Attributes:
+        name: limb name from the model.
+        type: limb type inferred from its joints (US, UPS, SS or SPS).
+        length: distance A->B [m].
+        force: axial force in the rod [N], tension positive.
+        wrench_magnitudes: f_i, the magnitudes of the limb's unit screws (eq. 13) [N].
+        strain_energy: U_i = f_i^T C_i f_i / 2 [J] (eq. 2).
+        base_point: A, the base joint centre in the base frame [m].
+        platform_point: B, the platform joint centre in the base frame [m].
+        compliance: C_i [m/N for a line wrench] (eq. 5).
+        actuated: whether the limb has an actuated (prismatic) joint.
+    """
+
+    name: str
+    type: str
+    length: float
+    force: float
+    wrench_magnitudes: Vector
+    strain_energy: float
+    base_point: Vector
+    platform_point: Vector
+    compliance: NDArray[np.float64]
+    actuated: bool
+
+    @property
+    def deformation(self) -> Vector:
+        """delta_i = C_i f_i, the rod's deformation along its screws (eq. 4) [m for a line wrench]."""
+        return self.compliance @ self.wrench_magnitudes
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready mapping (SI)."""
+        return {
+            "name": self.name,
+            "type": self.type,
+            "length": self.length,
+            "force": self.force,
+            "strain_energy": self.strain_energy,
+            "base_point": self.base_point.tolist(),
+            "platform_point": self.platform_point.tolist(),
+            "actuated": self.actuated,
+        }
+
+
+@dataclass(frozen=True)
+class StiffnessResult:
+    """Stiffness of a configuration and its response to one wrench.
+
+    Attributes:
+        stiffness_matrix: K (6 x 6) mapping the twist D = (dp; dtheta) to the wrench
+            W = (F; M), base-frame axes, about the platform reference point (eq. 11).
+            Blocks: [N/m, N/rad; N, N m/rad].
+        wrench: W = (F [N]; M [N m]).
+        deflection: D = K^-1 W = (dp [m]; dtheta [rad]) (eq. 12).
+        limbs: per-limb forces and strain energies (eq. 13, eq. 2).
+        strain_energy_total: sum of the limbs' strain energies [J] (eq. 3); equals W.D/2.
+        vwi: virtual work stiffness index 1 / (W^T K^-1 W) [1/J] (eq. 17).
+        condition_number: 2-norm condition number of K after scaling its rotational
+            rows and columns by the characteristic length (dimensionless).
+    """
+
+    stiffness_matrix: NDArray[np.float64]
+    wrench: Vector
+    deflection: Vector
+    limbs: tuple[LimbResult, ...]
+    strain_energy_total: float
+    vwi: float
+    condition_number: float
+    characteristic_length: float = field(default=1.0)
+
+    def limb(self, name: str) -> LimbResult:
+        """Return the result of the limb called ``name``."""
+        for limb in self.limbs:
+            if limb.name == name:
+                return limb
+        raise KeyError(f"no limb {name!r}; limbs: {', '.join(l.name for l in self.limbs)}")
+
+    @property
+    def work(self) -> float:
+        """Virtual work W.D [J] of the wrench on the deflection (eq. 16)."""
+        return float(self.wrench @ self.deflection)
+
+    def as_dict(self) -> dict[str, Any]:
+        """JSON-ready mapping with the keys of the CLI's ``--json`` output (SI)."""
+        return {
+            "stiffness_matrix": self.stiffness_matrix.tolist(),
+            "deflection": self.deflection.tolist(),
+            "limbs": [limb.as_dict() for limb in self.limbs],
+            "strain_energy_total": self.strain_energy_total,
+            "vwi": self.vwi,
+            "wrench": self.wrench.tolist(),
+            "condition_number": self.condition_number,
+        }

@@ -1,0 +1,48 @@
+"""Checks applied where numbers enter the API: shape, finiteness and sign."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .errors import InvalidInputError
+
+
+def finite_vector(value: ArrayLike, length: int, what: str) -> NDArray[np.float64]:
+    """Return ``value`` as a new float64 vector of ``length`` finite numbers.
+
+    Raises:
+        InvalidInputError: when it has another length or holds NaN or infinity.
+    """
+    try:
+        array = np.array(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise InvalidInputError(f"{what} must be {length} numbers, got {value!r}") from exc
+    if array.size != length:
+        raise InvalidInputError(f"{what} must have {length} components, got {array.size}")
+    if not np.all(np.isfinite(array)):
+        raise InvalidInputError(f"{what} must be finite, got {array.tolist()}")
+    return array
+
+
+def positive_number(value: float, what: str) -> float:
+    """Return ``value`` as a float after checking it is finite and > 0."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError) as exc:
+        raise InvalidInputError(f"{what} must be a positive number, got {value!r}") from exc
+    if not np.isfinite(number) or number <= 0.0:
+        raise InvalidInputError(f"{what} must be a positive finite number, got {number!r}")
+    return number
+
+
+def parse_number_list(text: str, length: int, what: str) -> NDArray[np.float64]:
+    """Parse ``"a,b,c"`` (commas or spaces) into a finite vector of ``length`` numbers."""
+    parts: Sequence[str] = [p for p in text.replace(",", " ").split() if p]
+    try:
+        numbers = [float(p) for p in parts]
+    except ValueError as exc:
+        raise InvalidInputError(f"{what} must be {length} comma-separated numbers, got {text!r}") from exc
+    return finite_vector(numbers, length, what)
