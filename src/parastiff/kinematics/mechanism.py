@@ -128,6 +128,12 @@ class Mechanism:
         start = self.home_pose if initial is None else (initial if isinstance(initial, Pose) else Pose.from_vector(initial))
         return solve_forward(self, actuator_lengths, start)
 
+    def analyze_many(self, poses: ArrayLike, wrench: ArrayLike, **options: Any) -> Any:
+        """Batched analysis of N poses (N x 6); see :func:`parastiff.batch.analyze_many`."""
+        from ..batch import analyze_many
+
+        return analyze_many(self, poses, wrench, **options)
+
     def info(self) -> dict[str, Any]:
         """Summary of the mechanism: limbs, types, joints, mobility (JSON-ready)."""
         return {

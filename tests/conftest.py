@@ -1,0 +1,51 @@
+"""Shared fixtures and the rule for optional parts.
+
+A test that needs an optional part (OpenSeesPy, Chromium, Dask...) calls
+``require(...)``: on a developer's machine without it the test is skipped with
+the reason; under CI (``CI`` set in the environment) it fails instead, because CI
+installs everything and a skip there would hide a missing install step.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import shutil
+
+import pytest
+
+import parastiff
+
+
+def require_module(name: str, hint: str) -> object:
+    """Import ``name`` or skip (fail under CI) with ``hint``."""
+    try:
+        return importlib.import_module(name)
+    except Exception as exc:  # ImportError, or RuntimeError from a binary wheel without its libraries
+        message = f"{name} is not usable here ({exc}); {hint}"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
+
+
+def require_program(name: str, hint: str) -> str:
+    """Path of program ``name`` or skip (fail under CI) with ``hint``."""
+    path = shutil.which(name)
+    if path is None:
+        message = f"{name} is not installed; {hint}"
+        if os.environ.get("CI"):
+            pytest.fail(message)
+        pytest.skip(message)
+    return path
+
+
+@pytest.fixture(scope="session")
+def paper_mech() -> parastiff.Mechanism:
+    """The built-in paper 6-SPS."""
+    return parastiff.load("paper_6sps")
+
+
+@pytest.fixture(scope="session")
+def all_mechs() -> dict[str, parastiff.Mechanism]:
+    """Every built-in model, loaded once."""
+    return {name: parastiff.load(name) for name in parastiff.builtin_names()}
