@@ -1,0 +1,124 @@
+"""Bad input: each fault raises its own error, with a message that names it."""
+
+from __future__ import annotations
+
+import math
+import re
+
+import pytest
+
+import parastiff
+from parastiff.builtin import models_dir
+from parastiff.kinematics import load_mechanism_from_string
+
+
+@pytest.fixture(scope="module")
+def paper_text() -> str:
+    return (models_dir() / "paper_6sps.urdf").read_text()
+
+
+@pytest.fixture(scope="module")
+def ups_text() -> str:
+    return (models_dir() / "hexapod_6ups.urdf").read_text()
+
+
+def test_malformed_xml(paper_text):
+    with pytest.raises(parastiff.ModelFormatError, match="malformed XML"):
+        load_mechanism_from_string(paper_text[:-30])
+
+
+def test_entity_bomb_is_refused_without_expansion():
+    bomb = (
+        '<?xml version="1.0"?><!DOCTYPE lolz [<!ENTITY lol "lol">'
+        + "".join(f'<!ENTITY lol{i} "{("&lol" + str(i - 1) + ";") * 10 if i else "&lol;" * 10}">' for i in range(1, 10))
+        + ']><robot name="x"><link name="&lol9;"/></robot>'
+    )
+    with pytest.raises(parastiff.ModelFormatError, match="entity declarations are not allowed"):
+        load_mechanism_from_string(bomb)
+
+
+def test_external_entity_is_refused():
+    xxe = '<?xml version="1.0"?><!DOCTYPE r [<!ENTITY x SYSTEM "file:///etc/passwd">]><robot name="x">&x;</robot>'
+    with pytest.raises(parastiff.ModelFormatError, match="entity"):
+        load_mechanism_from_string(xxe)
+
+
+def test_closure_naming_a_missing_link(paper_text):
+    text = paper_text.replace('<link1 link="leg3_rod"', '<link1 link="leg3_rodd"', 1)
+    with pytest.raises(parastiff.ModelTopologyError, match=r"leg3_s.*link1.*'leg3_rodd'.*links: base"):
+        load_mechanism_from_string(text)
+
+
+def test_closure_points_that_do_not_coincide(paper_text):
+    text = re.sub(r'(<link2 link="platform" xyz=")([-\d.e]+)', lambda m: m.group(1) + str(float(m.group(2)) + 0.01), paper_text, count=1)
+    with pytest.raises(parastiff.AssemblyError, match=r"closure leg1_s: its two points are 0\.01 m apart"):
+        load_mechanism_from_string(text)
+
+
+def test_limb_that_is_neither_us_nor_ups(ups_text):
+    # Turn leg2's universal joint into a single revolute joint: R-P-S.
+    text = ups_text.replace('<joint name="leg2_u2" type="revolute">', '<joint name="leg2_u2" type="fixed">', 1)
+    with pytest.raises(parastiff.LimbTypeError, match=r"limb leg2: its joints leg2_u1 \(revolute\), leg2_p \(prismatic\) \+ spherical closure form RPS"):
+        load_mechanism_from_string(text)
+
+
+def test_limb_naming_a_missing_closure(paper_text):
+    text = paper_text.replace('closure="leg4_s"', 'closure="leg4_x"', 1)
+    with pytest.raises(parastiff.ModelTopologyError, match=r"'leg4_x', which is not a <loop_closure>"):
+        load_mechanism_from_string(text)
+
+
+def test_pose_out_of_reach_names_limb_length_and_stroke(paper_mech):
+    with pytest.raises(parastiff.UnreachablePoseError, match=r"limb leg1 \(SPS\) would need length 0\.90\d+ m, outside its stroke \[0\.3, 0\.6\] m"):
+        paper_mech.at([0, 0, 0.9, 0, 0, 0])
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
+def test_nan_or_infinite_pose_and_wrench(paper_mech, bad):
+    with pytest.raises(parastiff.InvalidInputError, match="pose must be finite"):
+        paper_mech.at([0, 0, bad, 0, 0, 0])
+    cfg = paper_mech.at([0, 0, 0.43, 0, 0, 0])
+    with pytest.raises(parastiff.InvalidInputError, match="wrench must be finite"):
+        cfg.analyze([0, 0, bad, 0, 0, 0])
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "what"),
+    [
+        ('young="210000000000.0"', 'young="-2.1e11"', "young"),
+        ('young="210000000000.0"', 'young="0"', "young"),
+        ('diameter="0.06"', 'diameter="0"', "diameter"),
+        ('<section diameter="0.06"/>', '<section area="-1e-3"/>', "area"),
+        ('young="210000000000.0"', 'young="nan"', "young"),
+    ],
+)
+def test_non_positive_material_or_section(paper_text, old, new, what):
+    text = paper_text.replace(old, new, 1)
+    with pytest.raises(parastiff.ModelFormatError, match=rf'<limb name="leg1">.*{what} must be a positive finite number'):
+        load_mechanism_from_string(text)
+
+
+@pytest.mark.parametrize("wrench", [[0, 0, -1], [0, 0, -1, 0, 0, 0, 0]])
+def test_wrench_of_the_wrong_length(paper_mech, wrench):
+    cfg = paper_mech.at([0, 0, 0.43, 0, 0, 0])
+    with pytest.raises(parastiff.InvalidInputError, match=f"wrench must have 6 components, got {len(wrench)}"):
+        cfg.analyze(wrench)
+
+
+def test_unknown_model_lists_builtins():
+    with pytest.raises(parastiff.UnknownModelError, match="built-in models: paper_6sps"):
+        parastiff.load("no_such_model")
+
+
+def test_urdf_without_extension_and_without_sidecar(paper_text):
+    text = re.sub(r"<loop_closure.*?</loop_closure>|<limb .*?</limb>|<platform [^>]*/>", "", paper_text, flags=re.S)
+    with pytest.raises(parastiff.ModelFormatError, match="no <loop_closure>"):
+        load_mechanism_from_string(text)
+
+
+def test_singular_pose_is_reported_with_condition_number(all_mechs):
+    # The 3-3 octahedral platform turned by 90 deg about the vertical is the classical
+    # singularity: K loses rank and the analysis must refuse to invert it.
+    mech = all_mechs["stewart_3_3"]
+    with pytest.raises(parastiff.SingularConfigurationError, match="condition number"):
+        mech.at([0, 0, 0.43, 0, 0, math.pi / 2]).analyze([0, 0, -1, 0, 0, 0])
