@@ -1,0 +1,95 @@
+"""Closure, stiffness and solve for a chunk of poses in plain, vectorised numpy.
+
+For every pose (x, y, z, roll, pitch, yaw) and limb i (paper eqs. 5-17):
+
+    B_i = p + R b_i,   L_i = |B_i - A_i|,   s_i = (B_i - A_i) / L_i,
+    $_i = (s_i; (R b_i) x s_i),   k_i = E_i A_i / L_i,
+    K = sum_i k_i $_i $_i^T,   D = K^-1 W,   VWI = 1 / (W^T D),   f_i = k_i $_i^T D.
+
+Everything is computed on the scaled matrix K' = S K S, S = diag(1, 1, 1, 1/l,
+1/l, 1/l), whose condition number decides singularity as in the single-pose path
+(:func:`parastiff.stiffness.assembly.scaled_condition_number`). This module is
+the reference implementation and the fallback when numba is not installed; it
+decides singularity exactly, from the eigenvalues of K'.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .closure import rpy_matrices
+from .geometry import BatchGeometry
+from .status import OK, SINGULAR, UNREACHABLE
+
+Array = NDArray[np.float64]
+
+
+def limb_lines(geometry: BatchGeometry, poses: Array) -> tuple[Array, Array, Array]:
+    """Unit line wrenches $_i (N x n x 6, about the reference point, base axes), lengths L_i and B_i - A_i."""
+    rotated = np.einsum("nij,lj->nli", rpy_matrices(poses[:, 3:]), geometry.platform_points)
+    legs = poses[:, None, :3] + rotated - geometry.base_points
+    lengths = np.linalg.norm(legs, axis=2)
+    s = legs / lengths[..., None]
+    return np.concatenate([s, np.cross(rotated, s)], axis=2), lengths, legs
+
+
+def reachable(geometry: BatchGeometry, lengths: Array) -> NDArray[np.bool_]:
+    """Whether every limb length lies within its limits (within the length tolerance)."""
+    tol = geometry.length_tolerance
+    return np.all((lengths >= geometry.min_length - tol) & (lengths <= geometry.max_length + tol), axis=1)
+
+
+def evaluate_numpy(
+    geometry: BatchGeometry,
+    poses: Array,
+    wrench: Array,
+    want_stiffness: bool = False,
+    want_forces: bool = False,
+) -> dict[str, Array]:
+    """Evaluate a chunk of N completed poses; see the module docstring.
+
+    Returns a dict with ``status`` (N, int8), ``vwi`` (N) [1/J], ``deflection``
+    (N x 6) [m, rad], ``condition_number`` (N, scaled, dimensionless) and, on
+    request, ``stiffness`` (N x 6 x 6) [N/m, N; N, N m/rad] and ``forces`` (N x n)
+    [N, tension positive]. Entries of poses that are not OK are NaN (K is kept
+    for singular poses).
+    """
+    n_pose = poses.shape[0]
+    lines, lengths, _ = limb_lines(geometry, poses)
+    scale = np.array([1.0, 1.0, 1.0, *([1.0 / geometry.characteristic_length] * 3)])
+    k_limb = geometry.axial_rigidity / lengths
+    scaled_lines = lines * scale
+    k_scaled = np.einsum("nl,nla,nlb->nab", k_limb, scaled_lines, scaled_lines)
+    k_scaled = 0.5 * (k_scaled + np.swapaxes(k_scaled, 1, 2))
+    status = np.where(reachable(geometry, lengths), OK, UNREACHABLE).astype(np.int8)
+    condition = np.full(n_pose, np.nan)
+    vwi = np.full(n_pose, np.nan)
+    deflection = np.full((n_pose, 6), np.nan)
+    ok = status == OK
+    if ok.any():
+        eig, vec = np.linalg.eigh(k_scaled[ok])
+        magnitude = np.abs(eig)
+        cond = magnitude.max(axis=1) / np.maximum(magnitude.min(axis=1), 1e-300)
+        condition[ok] = cond
+        good = cond < geometry.max_condition
+        idx = np.flatnonzero(ok)
+        status[idx[~good]] = SINGULAR
+        idx, eig, vec = idx[good], eig[good], vec[good]
+        w_scaled = wrench * scale
+        d_scaled = np.einsum("nij,nj,nkj,k->ni", vec, 1.0 / eig, vec, w_scaled)
+        deflection[idx] = d_scaled * scale
+        work = d_scaled @ w_scaled
+        with np.errstate(divide="ignore"):
+            vwi[idx] = np.where(work > 0, 1.0 / np.where(work > 0, work, 1.0), np.inf)
+    out = {"status": status, "vwi": vwi, "deflection": deflection, "condition_number": condition}
+    if want_stiffness:
+        stiffness = k_scaled / np.outer(scale, scale)
+        stiffness[status == UNREACHABLE] = np.nan
+        out["stiffness"] = stiffness
+    if want_forces:
+        forces = np.full((n_pose, geometry.n_limbs), np.nan)
+        good = status == OK
+        forces[good] = k_limb[good] * np.einsum("nla,na->nl", lines[good], deflection[good])
+        out["forces"] = forces
+    return out

@@ -1,0 +1,14 @@
+"""Status codes of a pose in a batched analysis (one int8 per pose)."""
+
+from __future__ import annotations
+
+OK = 0
+"""Reachable and regular: VWI, deflection and forces are given."""
+UNREACHABLE = 1
+"""A limb length is outside its stroke or off its fixed length, or the free coordinates did not solve."""
+SINGULAR = 2
+"""Reachable, but the scaled condition number of K is at or above the limit."""
+UNDECIDED = 3
+"""Internal: the numba kernel's bounds could not decide singularity; settled exactly afterwards."""
+
+NAMES = {OK: "ok", UNREACHABLE: "unreachable", SINGULAR: "singular"}

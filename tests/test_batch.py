@@ -1,0 +1,157 @@
+"""The batched path against the single-pose Pinocchio path, and its masks."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import parastiff
+from parastiff.batch import BatchGeometry, analyze_many, status
+from parastiff.errors import InvalidInputError, UnreachablePoseError
+
+from .conftest import require_module
+
+MODELS = sorted((Path(__file__).resolve().parents[1] / "models").glob("*.urdf"))
+AGREEMENT = 1e-10
+"""Relative agreement asked of the batched path: both paths are exact up to the
+closure tolerance (1e-10 m absolute on ~0.4 m limbs gives ~1e-12 relative in
+every limb direction and length) and rounding in a well-conditioned 6 x 6 solve."""
+NUMBA_HINT = "pip install parastiff[fast]"
+WRENCHES = ([0.0, 0.0, -1.0, 0.0, 0.0, 0.0], [1.0, 1.0, 1.0, 1.0, 1.0, 1.0] / np.sqrt(6.0), [120.0, -40.0, 900.0, 15.0, -7.0, 3.0])
+
+
+def random_poses(mech: parastiff.Mechanism, n: int, seed: int) -> np.ndarray:
+    """Poses around home: +-6 cm, +-0.25 rad."""
+    rng = np.random.default_rng(seed)
+    spread = np.array([0.06, 0.06, 0.06, 0.25, 0.25, 0.25])
+    return mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (n, 6)) * spread
+
+
+def single(mech: parastiff.Mechanism, pose: np.ndarray, wrench):
+    if mech.mobility < 6:
+        return mech.at(dict(zip(("roll", "pitch", "yaw"), pose[3:], strict=True)))
+    return mech.at(pose)
+
+
+def rel(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.max(np.abs(a - b)) / np.max(np.abs(b)))
+
+
+@pytest.fixture(scope="module", params=[p.stem for p in MODELS])
+def model_mech(request) -> parastiff.Mechanism:
+    return parastiff.load(MODELS[[p.stem for p in MODELS].index(request.param)])
+
+
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_agrees_with_single_pose_path_on_every_model(model_mech, backend):
+    if backend == "numba":
+        require_module("numba", NUMBA_HINT)
+    mech = model_mech
+    poses = random_poses(mech, 12, seed=len(mech.name))
+    for w in WRENCHES:
+        batch = analyze_many(mech, poses, w, stiffness=True, forces=True, backend=backend)
+        checked = 0
+        for i, pose in enumerate(poses):
+            try:
+                cfg = single(mech, pose, w)
+            except UnreachablePoseError:
+                assert batch.status[i] == status.UNREACHABLE, f"pose {i} unreachable for the single path only"
+                continue
+            ref = cfg.analyze(w)
+            assert batch.status[i] == status.OK, f"pose {i}: status {batch.status[i]}"
+            np.testing.assert_allclose(batch.poses[i], cfg.pose.as_vector(), rtol=0, atol=1e-12)
+            assert abs(batch.vwi[i] - ref.vwi) <= AGREEMENT * ref.vwi
+            assert rel(batch.deflection[i], ref.deflection) <= AGREEMENT
+            assert rel(batch.stiffness[i], ref.stiffness_matrix) <= AGREEMENT
+            assert rel(batch.forces[i], np.array([limb.force for limb in ref.limbs])) <= AGREEMENT
+            checked += 1
+        assert checked >= 6, f"only {checked} reachable poses drawn for {mech.name}"
+
+
+def test_backends_agree_on_a_large_batch(paper_mech):
+    require_module("numba", NUMBA_HINT)
+    rng = np.random.default_rng(3)
+    poses = paper_mech.home_pose.as_vector() + rng.uniform(-1, 1, (20000, 6)) * [0.1, 0.1, 0.15, 0.4, 0.4, 0.4]
+    a = analyze_many(paper_mech, poses, WRENCHES[2], backend="numba", forces=True)
+    b = analyze_many(paper_mech, poses, WRENCHES[2], backend="numpy", forces=True)
+    np.testing.assert_array_equal(a.status, b.status)
+    assert 0 < a.ok.sum() < len(a), "the sample should hold reachable and unreachable poses"
+    ok = a.ok
+    # Cholesky vs eigen-decomposition of the same K: rounding only (cond ~ 1e2..1e4).
+    np.testing.assert_allclose(a.vwi[ok], b.vwi[ok], rtol=1e-11)
+    np.testing.assert_allclose(a.forces[ok], b.forces[ok], rtol=0, atol=1e-11 * np.abs(b.forces[ok]).max())
+
+
+def test_stroke_limits_mark_poses_unreachable(paper_mech):
+    # z = 0.70 m puts every limb above its 0.60 m maximum; z = 0.20 m below 0.30 m.
+    poses = np.array([[0, 0, 0.43, 0, 0, 0], [0, 0, 0.70, 0, 0, 0], [0, 0, 0.20, 0, 0, 0]], dtype=float)
+    res = paper_mech.analyze_many(poses, [0, 0, -1, 0, 0, 0])
+    assert res.status.tolist() == [status.OK, status.UNREACHABLE, status.UNREACHABLE]
+    assert np.isnan(res.vwi[1:]).all() and np.isfinite(res.vwi[0])
+
+
+def test_fixed_length_limbs_without_solving_are_unreachable():
+    mech = parastiff.load("spherical_3ups_3us")
+    moved = mech.home_pose.as_vector() + [0.01, 0, 0, 0.1, 0, 0]
+    assert analyze_many(mech, [moved], [0, 0, -1, 0, 0, 0], solve=()).status[0] == status.UNREACHABLE
+    solved = analyze_many(mech, [moved], [0, 0, -1, 0, 0, 0])
+    assert solved.status[0] == status.OK
+    # the US limbs meet at the reference point, so it stays where it is at home
+    np.testing.assert_allclose(solved.poses[0, :3], mech.home_pose.as_vector()[:3], atol=1e-12)
+
+
+@pytest.mark.parametrize("backend", ["numba", "numpy"])
+def test_singular_pose_is_masked(paper_mech, backend):
+    if backend == "numba":
+        require_module("numba", NUMBA_HINT)
+    # With the strokes opened, a pure yaw of 90 deg is the classic singularity of
+    # this Gough-Stewart layout: its scaled condition number is ~1.6e17.
+    g = BatchGeometry.from_mechanism(paper_mech)
+    wide = dataclasses.replace(g, min_length=np.zeros(6), max_length=np.full(6, 10.0))
+    poses = np.array([[0, 0, 0.43, 0, 0, np.pi / 2], [0, 0, 0.43, 0, 0, 0.3]])
+    res = analyze_many(wide, poses, [0, 0, -1, 0, 0, 0], backend=backend)
+    assert res.status.tolist() == [status.SINGULAR, status.OK]
+    assert np.isnan(res.vwi[0]) and np.isfinite(res.vwi[1])
+
+
+def test_undecided_condition_is_settled_exactly(paper_mech):
+    require_module("numba", NUMBA_HINT)
+    pose = np.array([[0.0, 0.0, 0.43, 0.0, 0.0, 0.0]])
+    exact = analyze_many(paper_mech, pose, [0, 0, -1, 0, 0, 0], backend="numpy").condition_number[0]  # 22.49
+    # A limit between the exact value and the kernel's upper bound forces the exact check.
+    for limit, expected in ((exact * 1.5, status.OK), (exact * 0.9, status.SINGULAR)):
+        res = analyze_many(paper_mech, pose, [0, 0, -1, 0, 0, 0], backend="numba", max_condition=limit)
+        assert res.status[0] == expected
+    assert abs(res.condition_number[0] - exact) <= 1e-12 * exact
+
+
+@pytest.mark.parametrize(
+    "poses, wrench",
+    [
+        (np.zeros((3, 5)), [0, 0, -1, 0, 0, 0]),
+        ([[0, 0, np.nan, 0, 0, 0]], [0, 0, -1, 0, 0, 0]),
+        (np.zeros((2, 6)), [0, 0, -1]),
+        ("abc", [0, 0, -1, 0, 0, 0]),
+    ],
+)
+def test_bad_input_raises(paper_mech, poses, wrench):
+    with pytest.raises(InvalidInputError):
+        analyze_many(paper_mech, poses, wrench)
+
+
+def test_bad_options_raise(paper_mech):
+    with pytest.raises(InvalidInputError, match="backend must be one of"):
+        analyze_many(paper_mech, np.zeros((1, 6)), np.ones(6), backend="gpu")
+    with pytest.raises(InvalidInputError, match="unknown pose coordinates"):
+        analyze_many(paper_mech, np.zeros((1, 6)), np.ones(6), solve=("w",))
+
+
+def test_progress_is_reported_per_chunk(paper_mech):
+    calls = []
+    poses = np.tile(paper_mech.home_pose.as_vector(), (10, 1))
+    res = analyze_many(paper_mech, poses, np.ones(6), chunk_size=4, progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(4, 10), (8, 10), (10, 10)]
+    assert res.ok.all() and not res.vwi.flags.writeable
