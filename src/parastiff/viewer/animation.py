@@ -1,0 +1,139 @@
+"""A path of poses as a Meshcat animation, arrows and colours following the forces.
+
+:func:`build_sweep` analyses every pose under one wrench and builds one
+:class:`~parastiff.viewer.scene.Scene` per frame with the same objects and the same
+scales (chosen on the largest force over the whole path), so that frame-to-frame
+changes of arrow length and colour are real changes of force. :func:`send_sweep`
+draws frame 0 and sends one animation clip per object with its position,
+quaternion, scale and material colour at every frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InvalidInputError
+from .scene import Scales, Scene, SceneOptions, build_scene, scales
+from .send import send_scene
+from .visuals import VisualModel
+
+if TYPE_CHECKING:
+    from ..kinematics import Configuration, Mechanism
+    from ..stiffness import StiffnessResult
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """The frames of a sweep.
+
+    Attributes:
+        scenes: one scene per pose, all with the same object paths and scales.
+        configurations: the closed-loop configuration of each pose.
+        results: the analysis of each pose.
+        fps: frames per second of the animation.
+
+    """
+
+    scenes: tuple[Scene, ...]
+    configurations: tuple[Configuration, ...]
+    results: tuple[StiffnessResult, ...]
+    fps: float
+
+
+def interpolate_poses(start: ArrayLike, end: ArrayLike, frames: int) -> NDArray[np.float64]:
+    """``frames`` poses (frames x 6) from ``start`` to ``end`` [m, rad], evenly spaced (both ends included)."""
+    a, b = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+    if a.shape != (6,) or b.shape != (6,):
+        raise InvalidInputError("a sweep runs between two poses of six numbers x, y, z, roll, pitch, yaw")
+    if frames < 2:
+        raise InvalidInputError(f"a sweep needs at least 2 frames, got {frames}")
+    return np.linspace(a, b, frames)
+
+
+def build_sweep(
+    mechanism: Mechanism,
+    poses: Sequence[ArrayLike | Mapping[str, float]],
+    wrench: ArrayLike,
+    options: SceneOptions | None = None,
+    fps: float = 10.0,
+) -> Sweep:
+    """Analyse every pose under ``wrench`` (F [N]; M [N m]) and build one scene per frame."""
+    if len(poses) < 2:
+        raise InvalidInputError(f"a sweep needs at least 2 poses, got {len(poses)}")
+    if not fps > 0:
+        raise InvalidInputError(f"fps must be > 0, got {fps}")
+    options = replace(options or SceneOptions(), keep_empty=True)
+    visuals = VisualModel(mechanism)
+    cfgs = tuple(mechanism.at(p) for p in poses)
+    results = tuple(cfg.analyze(wrench) for cfg in cfgs)
+    per_frame = [scales(cfg, res, options) for cfg, res in zip(cfgs, results, strict=True)]
+    # One set of scales for the path: the largest force (moment, deflection) gets the drawn size.
+    fixed = Scales(
+        force=min(s.force for s in per_frame),
+        moment=min(s.moment for s in per_frame),
+        deflection=min(s.deflection for s in per_frame),
+        color_reference=max(s.color_reference for s in per_frame),
+    )
+    scenes = tuple(build_scene(cfg, res, options, visuals, fixed_scales=fixed) for cfg, res in zip(cfgs, results, strict=True))
+    return Sweep(scenes, cfgs, results, fps)
+
+
+def decompose(transform: NDArray[np.float64]) -> tuple[list[float], list[float], list[float]]:
+    """(position, quaternion [x, y, z, w], scale) of T = [R diag(s), p; 0 1] with s > 0."""
+    linear = transform[:3, :3]
+    scale = np.linalg.norm(linear, axis=0)
+    rotation = linear / np.where(scale > 0, scale, 1.0)
+    quaternion = _quaternion_xyzw(rotation)
+    return transform[:3, 3].tolist(), quaternion, scale.tolist()
+
+
+def _quaternion_xyzw(r: NDArray[np.float64]) -> list[float]:
+    w = np.sqrt(max(0.0, 1.0 + r[0, 0] + r[1, 1] + r[2, 2])) / 2
+    x = np.sqrt(max(0.0, 1.0 + r[0, 0] - r[1, 1] - r[2, 2])) / 2
+    y = np.sqrt(max(0.0, 1.0 - r[0, 0] + r[1, 1] - r[2, 2])) / 2
+    z = np.sqrt(max(0.0, 1.0 - r[0, 0] - r[1, 1] + r[2, 2])) / 2
+    x = np.copysign(x, r[2, 1] - r[1, 2])
+    y = np.copysign(y, r[0, 2] - r[2, 0])
+    z = np.copysign(z, r[1, 0] - r[0, 1])
+    return [float(x), float(y), float(z), float(w)]
+
+
+def animation_tracks(sweep: Sweep) -> dict[str, dict[str, list[Any]]]:
+    """Per object path, per property ("position", "quaternion", "scale", "material.color"), one value per frame."""
+    paths = sweep.scenes[0].paths()
+    for k, scene in enumerate(sweep.scenes):
+        if scene.paths() != paths:
+            raise InvalidInputError(f"frame {k} of the sweep has different objects from frame 0")
+    tracks: dict[str, dict[str, list[Any]]] = {p: {"position": [], "quaternion": [], "scale": [], "material.color": []} for p in paths}
+    for scene in sweep.scenes:
+        for obj in scene.objects:
+            position, quaternion, scale = decompose(obj.transform)
+            track = tracks[obj.path]
+            track["position"].append(position)
+            track["quaternion"].append(quaternion)
+            track["scale"].append(scale)
+            track["material.color"].append(list(obj.color))
+    return tracks
+
+
+JS_TYPES = {"position": "vector3", "quaternion": "quaternion", "scale": "vector3", "material.color": "color"}
+
+
+def send_sweep(vis: Any, sweep: Sweep, play: bool = True, repetitions: int = 1) -> None:
+    """Draw frame 0 of ``sweep`` in ``vis`` and send the animation of every frame."""
+    from ._deps import import_meshcat
+
+    meshcat = import_meshcat()
+    send_scene(vis, sweep.scenes[0])
+    animation = meshcat.animation.Animation(default_framerate=sweep.fps)
+    for path, props in animation_tracks(sweep).items():
+        for k in range(len(sweep.scenes)):
+            frame = animation.at_frame(vis, k)[path]
+            for prop, values in props.items():
+                frame.set_property(prop, JS_TYPES[prop], values[k])
+    vis.set_animation(animation, play=play, repetitions=repetitions)

@@ -1,0 +1,118 @@
+"""The viewer's Python API: draw an analysis in a running Meshcat, or into one HTML file."""
+
+from __future__ import annotations
+
+import html
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from ..build import write_atomically
+from .animation import Sweep, send_sweep
+from .scene import Scene, SceneOptions, build_scene
+from .send import send_scene, set_camera
+from .session import ViewerServerError, ViewerSession
+
+if TYPE_CHECKING:
+    from ..kinematics import Configuration
+    from ..stiffness import StiffnessResult
+
+_DEFAULT_SESSION: ViewerSession | None = None
+
+
+def default_session() -> ViewerSession:
+    """The session :func:`show` uses when given no viewer: started on first use, reused after.
+
+    It is stopped when the interpreter exits (or by :func:`close_default_session`).
+    """
+    global _DEFAULT_SESSION
+    if _DEFAULT_SESSION is None or not _DEFAULT_SESSION.running:
+        _DEFAULT_SESSION = ViewerSession()
+    return _DEFAULT_SESSION
+
+
+def close_default_session() -> None:
+    """Stop the server of :func:`default_session`, if one runs."""
+    global _DEFAULT_SESSION
+    if _DEFAULT_SESSION is not None:
+        _DEFAULT_SESSION.close()
+        _DEFAULT_SESSION = None
+
+
+def _visualizer(viewer: Any) -> Any:
+    if viewer is None:
+        return default_session().visualizer
+    if isinstance(viewer, ViewerSession):
+        return viewer.visualizer
+    return viewer  # a meshcat.Visualizer (or a sub-tree of one)
+
+
+def show(cfg: Configuration, result: StiffnessResult, viewer: Any = None, options: SceneOptions | None = None) -> Scene:
+    """Draw ``cfg`` under the load analysed in ``result`` and return the scene drawn.
+
+    The previous parastiff scene in that viewer is replaced. In a notebook,
+    ``default_session().visualizer.jupyter_cell()`` embeds the page.
+
+    Args:
+        cfg: the closed-loop configuration.
+        result: ``cfg.analyze(wrench)``.
+        viewer: a :class:`ViewerSession`, a ``meshcat.Visualizer`` already running
+            (e.g. in a notebook), or None for a server started on the first call
+            and reused by the next ones (its URL: ``default_session().url``).
+        options: scales and switches (:class:`SceneOptions`).
+
+    """
+    scene = build_scene(cfg, result, options)
+    vis = _visualizer(viewer)
+    _guarded(lambda: (send_scene(vis, scene), set_camera(vis, target_height=0.5 * float(cfg.reference_point[2]))))
+    return scene
+
+
+def show_sweep(sweep: Sweep, viewer: Any = None, play: bool = True, repetitions: int = 1) -> None:
+    """Draw the animation of ``sweep`` (see :func:`parastiff.viewer.build_sweep`) in a viewer as :func:`show` does."""
+    vis = _visualizer(viewer)
+    _guarded(lambda: (send_sweep(vis, sweep, play=play, repetitions=repetitions), set_camera(vis)))
+
+
+def static_html(viewer: Any, legend: str | None = None) -> str:
+    """The viewer's current scene as one self-contained HTML page, with ``legend`` shown over it."""
+    vis = _visualizer(viewer)
+    page: str = _guarded(vis.static_html)
+    if legend:
+        caption = (
+            '<div id="parastiff-legend" style="position:fixed;left:8px;bottom:8px;z-index:10;max-width:70%;'
+            'font:13px sans-serif;background:rgba(255,255,255,0.85);padding:4px 8px;border-radius:4px">'
+            f"{html.escape(legend)}</div>"
+        )
+        page = page.replace("</body>", caption + "</body>", 1) if "</body>" in page else page + caption
+    return page
+
+
+def write_static_html(path: str | Path, cfg: Configuration, result: StiffnessResult, options: SceneOptions | None = None) -> Scene:
+    """Write the scene of ``cfg`` under ``result`` to ``path`` as one HTML file (no network needed to view it).
+
+    A Meshcat server runs for the time it takes to build the page. The file is
+    written whole or not at all.
+    """
+    with ViewerSession() as session:
+        scene = show(cfg, result, viewer=session, options=options)
+        page = static_html(session, legend=scene.legend())
+    write_atomically(Path(path), page)
+    return scene
+
+
+def write_static_sweep(path: str | Path, sweep: Sweep) -> None:
+    """Write the animation of ``sweep`` to ``path`` as one HTML file (written whole or not at all)."""
+    with ViewerSession() as session:
+        show_sweep(sweep, viewer=session)
+        page = static_html(session, legend=sweep.scenes[0].legend() + f"; {len(sweep.scenes)} frames at {sweep.fps:g} fps")
+    write_atomically(Path(path), page)
+
+
+def _guarded(action: Any) -> Any:
+    """Run ``action``; a server that stopped answering raises :class:`ViewerServerError`."""
+    import zmq
+
+    try:
+        return action()
+    except zmq.error.ZMQError as exc:
+        raise ViewerServerError(f"the Meshcat server did not answer ({exc}); is it still running?") from exc
