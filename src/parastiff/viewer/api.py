@@ -63,14 +63,15 @@ def show(cfg: Configuration, result: StiffnessResult, viewer: Any = None, option
     """
     scene = build_scene(cfg, result, options)
     vis = _visualizer(viewer)
-    _guarded(lambda: (send_scene(vis, scene), set_camera(vis, target_height=0.5 * float(cfg.reference_point[2]))))
+    _guarded(lambda: (send_scene(vis, scene), set_camera(vis, centre_height=0.6 * float(cfg.reference_point[2]))))
     return scene
 
 
 def show_sweep(sweep: Sweep, viewer: Any = None, play: bool = True, repetitions: int = 1) -> None:
     """Draw the animation of ``sweep`` (see :func:`parastiff.viewer.build_sweep`) in a viewer as :func:`show` does."""
     vis = _visualizer(viewer)
-    _guarded(lambda: (send_sweep(vis, sweep, play=play, repetitions=repetitions), set_camera(vis)))
+    height = 0.6 * float(sweep.configurations[0].reference_point[2])
+    _guarded(lambda: (send_sweep(vis, sweep, play=play, repetitions=repetitions), set_camera(vis, centre_height=height)))
 
 
 def static_html(viewer: Any, legend: str | None = None) -> str:

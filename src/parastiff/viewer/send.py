@@ -5,14 +5,17 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ._deps import import_meshcat
 from .colors import to_hex
 from .scene import ROOT, Scene, SceneObject
 from .visuals import Shape
 
 # Where Meshcat's default camera sits, in its y-up "rotated" frame [m] (base-frame
-# x, z, -y): in front of and above the mechanism, looking at the origin.
-CAMERA_POSITION = (0.6, 0.42, 0.6)
+# x, z, -y): in front of and above the mechanism, looking at the origin (which
+# set_camera moves to mid-height of the mechanism).
+CAMERA_POSITION = (0.55, 0.33, 0.55)
 BACKGROUND = ((1.0, 1.0, 1.0), (0.82, 0.83, 0.86))
 """Top and bottom colours of the page's background gradient (light, so that no model colour is confused with it)."""
 
@@ -54,17 +57,18 @@ def send_scene(vis: Any, scene: Scene, clear: bool = True) -> None:
         node.set_transform(transform)
 
 
-def set_camera(vis: Any, position: tuple[float, float, float] = CAMERA_POSITION, target_height: float = 0.0) -> None:
-    """Place Meshcat's default camera at ``position`` [m] of its y-up frame, looking at the origin, and light the background."""
+def set_camera(vis: Any, centre_height: float = 0.0, position: tuple[float, float, float] = CAMERA_POSITION) -> None:
+    """Frame the mechanism: Meshcat's camera orbits the origin, so lower the scene by ``centre_height`` [m].
+
+    The parastiff objects, the grid and the axes are shifted down by ``centre_height``
+    together (their relative placement is unchanged); the camera sits at ``position``
+    [m] of Meshcat's y-up camera frame (base-frame x, z, -y). The page background is
+    made light so that no model colour is confused with it.
+    """
+    shift = np.eye(4)
+    shift[2, 3] = -centre_height
+    for node in (ROOT, "/Grid", "/Axes"):
+        vis[node].set_transform(shift)
     vis["/Cameras/default/rotated/<object>"].set_property("position", list(position))
-    vis["/Cameras/default"].set_transform(_translation(0.0, 0.0, target_height))
     vis["/Background"].set_property("top_color", list(BACKGROUND[0]))
     vis["/Background"].set_property("bottom_color", list(BACKGROUND[1]))
-
-
-def _translation(x: float, y: float, z: float) -> Any:
-    import numpy as np
-
-    out = np.eye(4)
-    out[:3, 3] = (x, y, z)
-    return out

@@ -1,0 +1,171 @@
+"""The viewer in a real browser: Debian's Chromium renders the page headless.
+
+A real Meshcat server and a real Chromium (software WebGL through SwiftShader,
+flags from DESIGN.md); the test reads the screenshot's pixels. Load case:
+paper_6sps at [0, 0, 0.43, pi/9, pi/9, 0] [m, rad] under W = [1, 1, -1, 1, 1, 1]
+[N, N m], which has limbs in tension (red) and in compression (blue).
+
+Pixel classes (8-bit RGB): "tension" is a pixel whose red exceeds both green and
+blue by more than 100, "compression" one whose blue exceeds both red and green by
+more than 100. The URDF's own colours (grey tubes and rods, dark base, the
+platform's muted blue 0.36/0.52/0.72 with blue - green = 51) and the page
+background stay below that margin: an all-tension and an unloaded scene are the
+controls. Meshcat's axes at the origin (1-pixel red and blue lines) leave a
+few hundred pixels at most, hence ABSENT.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from .conftest import require_module, require_program
+
+POSE = [0.0, 0.0, 0.43, math.pi / 9, math.pi / 9, 0.0]
+WRENCH = [1.0, 1.0, -1.0, 1.0, 1.0, 1.0]
+WINDOW = (1000, 750)  # [px]
+MARGIN = 100  # 8-bit channel margin of a pixel class (see the module docstring)
+PRESENT = 1500  # [px] a colour is "present": a limb seen at this size covers several thousand
+ABSENT = 400  # [px] a colour is "absent": the axes lines alone stay below this
+CHROMIUM_TIMEOUT = 90.0  # [s] one screenshot takes ~3 s here; the machine is shared
+
+CHROMIUM_FLAGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--enable-unsafe-swiftshader",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
+    "--hide-scrollbars",
+    "--virtual-time-budget=5000",
+    f"--window-size={WINDOW[0]},{WINDOW[1]}",
+]
+
+
+@pytest.fixture(scope="module")
+def chromium() -> str:
+    require_module("meshcat", "pip install parastiff[viewer]")
+    require_module("PIL", "pip install pillow")
+    return require_program("chromium", "apt-get install chromium (installed by .ci/run)")
+
+
+def processes_mentioning(marker: str) -> list[int]:
+    """Pids of live processes whose command line contains ``marker``."""
+    pids = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            cmdline = (entry / "cmdline").read_bytes().replace(b"\0", b" ").decode("utf-8", "replace")
+        except OSError:
+            continue
+        if marker in cmdline and int(entry.name) != os.getpid():
+            pids.append(int(entry.name))
+    return pids
+
+
+def screenshot(chromium: str, url: str, out: Path, profile: Path) -> None:
+    """Load ``url`` in headless Chromium (fresh profile) and save a PNG; kill its process group on timeout."""
+    proc = subprocess.Popen(
+        [chromium, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", f"--screenshot={out}", url],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        start_new_session=True,
+    )
+    try:
+        _, err = proc.communicate(timeout=CHROMIUM_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        pytest.fail(f"chromium took longer than {CHROMIUM_TIMEOUT} s on {url}")
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    assert out.is_file(), f"chromium wrote no screenshot (status {proc.returncode}): {err.decode(errors='replace')[-500:]}"
+    deadline = time.monotonic() + 10.0  # the browser's helpers leave shortly after the main process
+    while processes_mentioning(str(profile)) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert processes_mentioning(str(profile)) == [], "chromium left processes running"
+
+
+def pixel_counts(png: Path) -> dict[str, int]:
+    """Pixels of each class (tension, compression) and of everything that is not page background."""
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    assert rgb.shape[:2] == (WINDOW[1], WINDOW[0])
+    # The background is a vertical grey gradient: compare each pixel with the left edge of its row.
+    background = np.abs(rgb - rgb[:, :1, :]).sum(axis=-1) < 24
+    return {
+        "tension": int(((r - np.maximum(g, b)) > MARGIN).sum()),
+        "compression": int(((b - np.maximum(r, g)) > MARGIN).sum()),
+        "dark": int((rgb.max(axis=-1) < 110).sum()),  # the base plate (0.25, 0.27, 0.30) and shadows
+        "not_background": int((~background).sum()),
+    }
+
+
+@pytest.fixture(scope="module")
+def paper_cfg(paper_mech):
+    return paper_mech.at(POSE)
+
+
+def test_static_html_in_chromium(chromium, paper_cfg, tmp_path):
+    from parastiff.viewer import write_static_html
+
+    started = time.monotonic()
+    pages = {
+        "mixed": WRENCH,
+        "all_tension": [0.0, 0.0, 100.0, 0.0, 0.0, 0.0],  # pulling the platform up: every limb in tension
+        "unloaded": [0.0] * 6,
+    }
+    counts = {}
+    for name, wrench in pages.items():
+        html = tmp_path / f"{name}.html"
+        write_static_html(html, paper_cfg, paper_cfg.analyze(wrench))
+        text = html.read_text(encoding="utf-8")
+        assert "<script" in text and "src=\"http" not in text  # self-contained: no script from the network
+        png = tmp_path / f"{name}.png"
+        screenshot(chromium, html.as_uri(), png, tmp_path / f"profile-{name}")
+        counts[name] = pixel_counts(png)
+    elapsed = time.monotonic() - started
+    print(f"static pages: {counts}; {elapsed:.1f} s")
+    mixed = counts["mixed"]
+    assert mixed["tension"] >= PRESENT and mixed["compression"] >= PRESENT, mixed
+    assert mixed["not_background"] > 0.05 * WINDOW[0] * WINDOW[1] and mixed["dark"] > 2000, mixed  # not blank
+    assert counts["all_tension"]["tension"] >= PRESENT and counts["all_tension"]["compression"] <= ABSENT, counts
+    assert counts["unloaded"]["tension"] <= ABSENT and counts["unloaded"]["compression"] <= ABSENT, counts
+    assert counts["unloaded"]["dark"] > 2000  # the unloaded scene is drawn too, only grey
+
+
+def test_served_page_in_chromium(chromium, paper_cfg, tmp_path):
+    from parastiff.viewer import ViewerSession, show
+
+    with ViewerSession() as session:
+        pid = session.process.pid
+        assert session.visualizer.window.server_proc is session.process
+        show(paper_cfg, paper_cfg.analyze(WRENCH), viewer=session)
+        png = tmp_path / "served.png"
+        screenshot(chromium, session.url, png, tmp_path / "profile-served")
+    assert not Path(f"/proc/{pid}").exists() or _is_zombie(pid), "the Meshcat server outlived its session"
+    counts = pixel_counts(png)
+    print(f"served page: {counts}")
+    assert counts["tension"] >= PRESENT and counts["compression"] >= PRESENT, counts
+    assert counts["not_background"] > 0.05 * WINDOW[0] * WINDOW[1], counts
+
+
+def _is_zombie(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0] == "Z"
+    except OSError:
+        return True
