@@ -44,6 +44,7 @@ def load(model: str | Path = DEFAULT_MODEL, sidecar: str | Path | None = None) -
         model: a built-in name (see :func:`builtin_names`) or a URDF file.
         sidecar: a TOML file with the extension's content for a URDF without
             ``<loop_closure>``/``<limb>``/``<platform>`` elements.
+
     """
     path = resolve_model(model)
     name = str(model) if str(model) in builtin_names() else path.stem

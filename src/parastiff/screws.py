@@ -10,10 +10,15 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from .spatial import cross
+
 Matrix = NDArray[np.float64]
 
 RANK_TOLERANCE = 1e-9
 """Singular values below this times the largest one count as zero."""
+
+EIGEN_TOLERANCE = 1e-12
+"""Eigenvalues of T T^T below this times the largest count as zero (singular-value ratio 1e-6)."""
 
 
 def twist_rank(twists: Matrix, tolerance: float = RANK_TOLERANCE) -> int:
@@ -37,36 +42,76 @@ def reciprocal_wrenches(twists: Matrix, tolerance: float = RANK_TOLERANCE) -> Ma
     return vt[rank:].T.copy()
 
 
-def complement_in(space: Matrix, subspace: Matrix, tolerance: float = RANK_TOLERANCE) -> Matrix:
-    """Orthonormal basis of the part of ``space`` (6 x k) not in ``subspace`` (6 x c)."""
-    if subspace.shape[1] == 0:
-        return space
-    projected = space - subspace @ (subspace.T @ space)
-    u, s, _ = np.linalg.svd(projected, full_matrices=False)
-    rank = int(np.sum(s > tolerance * max(s[0] if s.size else 0.0, 1e-300)))
-    return u[:, :rank].copy()
+def split_wrench_batch(twists: Matrix, actuated: int | None, tolerance: float = RANK_TOLERANCE) -> tuple[Matrix, Matrix, NDArray[np.bool_]]:
+    """Constraint and actuation wrenches of a stack of g limbs from their twists (g x 6 x m).
+
+    For each limb, the wrenches reciprocal to the passive twists (all but column
+    ``actuated``) form N (6 x k). Those also reciprocal to the actuated twist t are
+    the constraint wrenches; the direction N N^T t, reciprocal to the passive joints
+    but not to the actuated one, is the actuation wrench. One stacked SVD.
+
+    Returns:
+        constraint (g x 6 x c), actuation (g x 6 x a, a = 1 when actuated, else 0),
+        and a mask of the limbs whose wrench system is regular: the passive twists
+        have the rank most limbs of the stack have, and the actuated twist does work
+        on the wrenches the passive joints transmit.
+    """
+    g = twists.shape[0]
+    passive = twists if actuated is None else np.concatenate([twists[:, :, :actuated], twists[:, :, actuated + 1 :]], axis=2)
+    if passive.shape[2] == 0:
+        null = np.broadcast_to(np.eye(6), (g, 6, 6)).copy()
+        regular = np.ones(g, dtype=bool)
+    else:
+        # null(P^T) from the eigenvectors of P P^T (6 x 6, symmetric): cheaper than a
+        # full SVD for a stack, and rank-revealing through the eigenvalues.
+        eigenvalues, vectors = np.linalg.eigh(passive @ passive.transpose(0, 2, 1))
+        nulls = (eigenvalues < EIGEN_TOLERANCE * np.maximum(eigenvalues[:, -1:], 1e-300)).sum(axis=1)
+        count = int(np.bincount(nulls).argmax())
+        regular = nulls == count
+        null = vectors[:, :, :count]  # g x 6 x k, eigenvalues ascending
+    k = null.shape[2]
+    if actuated is None:
+        return null, np.zeros((g, 6, 0)), regular
+    t = twists[:, :, actuated]
+    coefficients = np.einsum("gik,gi->gk", null, t)
+    size = np.sqrt((coefficients * coefficients).sum(axis=1))
+    regular &= size > tolerance * np.sqrt((t * t).sum(axis=1))
+    if k == 0:
+        return null, np.zeros((g, 6, 0)), np.zeros(g, dtype=bool)
+    actuation = np.einsum("gik,gk->gi", null, coefficients) / np.where(size > 0, size, 1.0)[:, None]
+    if k == 1:
+        return np.zeros((g, 6, 0)), actuation[:, :, None], regular
+    _, _, vt_c = np.linalg.svd(coefficients[:, None, :], full_matrices=True)  # g x k x k
+    constraint = np.einsum("gik,gjk->gij", null, vt_c[:, 1:, :])
+    return constraint, actuation[:, :, None], regular
 
 
-def normalise_line_wrench(wrench: NDArray[np.float64], direction: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Scale a wrench so that its force part is a unit vector with positive ``direction`` component."""
-    force = wrench[:3]
-    norm = float(np.linalg.norm(force))
-    scaled = wrench / norm
-    if float(scaled[:3] @ direction) < 0.0:
-        scaled = -scaled
-    return scaled
+def normalise_line_wrenches(wrenches: Matrix, directions: Matrix) -> Matrix:
+    """Scale g wrenches (g x 6) so each force part is a unit vector with positive ``directions`` component."""
+    force_norm = np.sqrt((wrenches[:, :3] ** 2).sum(axis=1))
+    sign = np.where((wrenches[:, :3] * directions).sum(axis=1) < 0.0, -1.0, 1.0)
+    return wrenches * (sign / force_norm)[:, None]
 
 
-def move_twist_reference(twists: Matrix, from_point: NDArray[np.float64], to_point: NDArray[np.float64]) -> Matrix:
-    """Twists about ``from_point`` re-expressed about ``to_point``: v' = v + w x (to - from)."""
-    r = to_point - from_point
+def move_twist_reference(twists: Matrix, from_points: Matrix, to_point: NDArray[np.float64]) -> Matrix:
+    """Twists (g x 6 x m) about ``from_points`` (g x 3) re-expressed about ``to_point``: v' = v + w x (to - from)."""
+    r = to_point - from_points  # g x 3
     moved = twists.copy()
-    moved[:3] += np.cross(twists[3:].T, r).T
+    moved[:, :3, :] += cross(twists[:, 3:, :].transpose(0, 2, 1), r[:, None, :]).transpose(0, 2, 1)
     return moved
 
 
-def rotation_twists_about(point: NDArray[np.float64], reference: NDArray[np.float64]) -> Matrix:
-    """The three twists (6 x 3) of a spherical joint at ``point``, about ``reference``."""
-    w = np.eye(3)
-    v = np.cross(w, reference - point)
-    return np.vstack([v.T, w])
+def spherical_joint_twists(points: Matrix, reference: NDArray[np.float64]) -> Matrix:
+    """The three twists (g x 6 x 3) of spherical joints at ``points`` (g x 3), about ``reference``.
+
+    A rotation w about a point c moves the reference point at w x (reference - c),
+    so the translational block is -[reference - c]x.
+    """
+    r = reference - points
+    g = points.shape[0]
+    out = np.zeros((g, 6, 3))
+    out[:, 0, 1], out[:, 0, 2] = r[:, 2], -r[:, 1]
+    out[:, 1, 0], out[:, 1, 2] = -r[:, 2], r[:, 0]
+    out[:, 2, 0], out[:, 2, 1] = r[:, 1], -r[:, 0]
+    out[:, 3:, :] = np.eye(3)
+    return out

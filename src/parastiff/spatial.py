@@ -7,6 +7,7 @@ A twist D = (dp; dtheta) and a wrench W = (F; M) are 6-vectors ordered
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,6 +16,24 @@ from numpy.typing import ArrayLike, NDArray
 from .validation import finite_vector
 
 Vector = NDArray[np.float64]
+
+
+def cross(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
+    """A x b over the last axis (length 3), broadcasting; a faster np.cross for small arrays."""
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    if a.ndim == 1 and b.ndim == 1:
+        x0, x1, x2 = a.tolist()
+        y0, y1, y2 = b.tolist()
+        return np.array([x1 * y2 - x2 * y1, x2 * y0 - x0 * y2, x0 * y1 - x1 * y0])
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def norm(v: NDArray[np.float64]) -> float:
+    """Euclidean norm of a 1-D vector (a faster np.linalg.norm for small vectors)."""
+    return math.sqrt(float(v @ v))
 
 
 def skew(v: ArrayLike) -> NDArray[np.float64]:
@@ -110,4 +129,4 @@ def line_wrench(direction: ArrayLike, point_from_reference: ArrayLike) -> Vector
     """Unit line wrench (s; b x s) of a force along unit ``direction`` through the point b."""
     s = np.asarray(direction, dtype=np.float64)
     b = np.asarray(point_from_reference, dtype=np.float64)
-    return np.concatenate([s, np.cross(b, s)])
+    return np.concatenate([s, cross(b, s)])

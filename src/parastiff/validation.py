@@ -15,6 +15,7 @@ def finite_vector(value: ArrayLike, length: int, what: str) -> NDArray[np.float6
 
     Raises:
         InvalidInputError: when it has another length or holds NaN or infinity.
+
     """
     try:
         array = np.array(value, dtype=np.float64).reshape(-1)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -10,9 +11,9 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from ..errors import ClosureFailedError, InconsistentPoseError, InvalidInputError, UnreachablePoseError
-from ..spatial import Pose, rotation_vector_to_matrix, rpy_to_matrix
+from ..spatial import Pose, cross, rotation_vector_to_matrix, rpy_to_matrix
 from ..validation import finite_vector
-from .inverse_geometry import two_axis_angles
+from .inverse_geometry import TwoAxisSolver
 
 if TYPE_CHECKING:
     from .configuration import Configuration
@@ -36,20 +37,35 @@ def solve_at_pose(mech: Mechanism, values: NDArray[np.float64], given: NDArray[n
     rotation, position = pose.rotation, pose.translation
     _check_limb_lengths(mech, rotation, position, full_pose_given=bool(given.all()))
     q = _closed_form_start(mech, rotation, position)
-    q = _newton_refine(mech, q, pin.SE3(rotation, position))
+    if _closed_form_residual(mech, q, rotation, position) >= 0.01 * CLOSURE_TOLERANCE:
+        q = _newton_refine(mech, q, pin.SE3(rotation, position))
     return Configuration(mech, q, pose)
+
+
+def _closed_form_residual(mech: Mechanism, q: NDArray[np.float64], rotation: NDArray[np.float64], position: NDArray[np.float64]) -> float:
+    """Largest gap [m] between each limb's platform joint centre and where the platform wants it.
+
+    For a floating platform this is every closure's residual (the platform frame is
+    placed exactly); for a hanging platform it also measures the platform's pose.
+    """
+    model, data = mech.model, mech.data
+    pin.framesForwardKinematics(model, data, q)
+    reached = np.array([data.oMf[limb.end_frame_id].translation for limb in mech.limbs])
+    gap = float(np.abs(reached - platform_points(mech, rotation, position)).max())
+    if mech.free_flyer_id is None:
+        placed = data.oMf[mech.platform_frame_id]
+        gap = max(gap, float(np.abs(placed.translation - position).max()), float(np.abs(placed.rotation - rotation).max()))
+    return gap
 
 
 def platform_points(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64]) -> NDArray[np.float64]:
     """B_i = p + R b_i for every limb (n x 3) [m]."""
-    local = np.array([limb.platform_point_local for limb in mech.limbs])
-    return position + local @ rotation.T
+    return position + mech.closed_form_local_points @ rotation.T
 
 
 def _check_limb_lengths(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64], full_pose_given: bool) -> None:
-    lengths = np.linalg.norm(platform_points(mech, rotation, position) - np.array([limb.base_point for limb in mech.limbs]), axis=1)
-    for limb, length in zip(mech.limbs, lengths, strict=True):
-        stroke = mech.stroke(limb.name)
+    lengths = np.linalg.norm(platform_points(mech, rotation, position) - mech.closed_form.base_points, axis=1)
+    for limb, length, stroke in zip(mech.limbs, lengths, mech.strokes, strict=True):
         if stroke is None:
             if abs(length - limb.home_length) > LENGTH_TOLERANCE:
                 error = InconsistentPoseError if full_pose_given and mech.mobility < 6 else UnreachablePoseError
@@ -96,6 +112,7 @@ def _complete_pose(mech: Mechanism, values: NDArray[np.float64], given: NDArray[
 
 
 def _closed_form_start(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Joint coordinates from the closed form of every limb (the platform's floating joint set directly)."""
     model = mech.model
     q = pin.neutral(model)
     if mech.free_flyer_id is not None:
@@ -103,31 +120,70 @@ def _closed_form_start(mech: Mechanism, rotation: NDArray[np.float64], position:
         frame = model.frames[mech.platform_frame_id]
         o_m_joint = pin.SE3(rotation, position) * frame.placement.inverse()
         q[model.joints[ff].idx_q : model.joints[ff].idx_q + 7] = pin.SE3ToXYZQUAT(model.jointPlacements[ff].inverse() * o_m_joint)
-    targets = platform_points(mech, rotation, position)
-    for limb, target in zip(mech.limbs, targets, strict=True):
-        _limb_start(mech, limb, target, q)
+    start = mech.closed_form
+    need = platform_points(mech, rotation, position) - start.base_points
+    lengths = np.linalg.norm(need, axis=1)
+    t1, t2, ok = start.solver.solve(need / lengths[:, None])
+    q[start.q_index1[ok]] = t1[ok]
+    q[start.q_index2[ok]] = t2[ok]
+    slides = start.q_index_prismatic >= 0
+    q[start.q_index_prismatic[slides]] = (lengths - start.home_lengths)[slides]
     return q
 
 
-def _limb_start(mech: Mechanism, limb: Limb, target: NDArray[np.float64], q: NDArray[np.float64]) -> None:
-    """Closed-form joint coordinates of one limb reaching ``target`` (written into q)."""
-    base = limb.groups[0]
-    home_b = mech.home_pose.rotation @ limb.platform_point_local + mech.home_pose.translation
-    home_dir = (home_b - limb.base_point) / limb.home_length
-    need = target - limb.base_point
-    length = float(np.linalg.norm(need))
-    axes = [j.direction for j in base.joints]
-    if base.kind == "S":
-        order = np.argsort([abs(a @ home_dir) for a in axes])[:2]
-        chosen = sorted(int(i) for i in order)
-    else:
-        chosen = [0, 1]
-    angles = two_axis_angles(axes[chosen[0]], axes[chosen[1]], home_dir, need / length)
-    if angles is not None:
-        for index, angle in zip(chosen, angles, strict=True):
-            q[mech.model.joints[base.joints[index].joint_id].idx_q] = angle
-    if limb.actuated_joint_id is not None:
-        q[mech.model.joints[limb.actuated_joint_id].idx_q] = length - limb.home_length
+@dataclass(frozen=True)
+class ClosedFormStart:
+    """Per-limb data of the closed-form start, stacked (one row per limb).
+
+    Attributes:
+        base_points: A_i [m].
+        home_directions: unit A_i->B_i at the zero configuration.
+        home_lengths: |A_i B_i| at the zero configuration [m].
+        solver: subproblem 2 for the two base-joint axes that turn each limb.
+        q_index1, q_index2: their indices in q.
+        q_index_prismatic: index of the prismatic joint in q, or -1.
+    """
+
+    base_points: NDArray[np.float64]
+    home_directions: NDArray[np.float64]
+    home_lengths: NDArray[np.float64]
+    solver: TwoAxisSolver
+    q_index1: NDArray[np.intp]
+    q_index2: NDArray[np.intp]
+    q_index_prismatic: NDArray[np.intp]
+
+    @classmethod
+    def of(cls, mech: Mechanism) -> ClosedFormStart:
+        """Stack the closed-form data of ``mech``'s limbs."""
+        model = mech.model
+        rows: dict[str, list] = {k: [] for k in ("a", "d", "l", "x1", "x2", "i1", "i2", "ip")}
+        home_r, home_p = mech.home_pose.rotation, mech.home_pose.translation
+        for limb in mech.limbs:
+            home_dir = (home_r @ limb.platform_point_local + home_p - limb.base_point) / limb.home_length
+            base = limb.groups[0]
+            if base.kind == "S":  # keep the joint most aligned with the limb (its spin) at zero
+                chosen = sorted(int(i) for i in np.argsort([abs(j.direction @ home_dir) for j in base.joints])[:2])
+            else:
+                chosen = [0, 1]
+            first, second = base.joints[chosen[0]], base.joints[chosen[1]]
+            prismatic = limb.actuated_joint_id
+            rows["a"].append(limb.base_point)
+            rows["d"].append(home_dir)
+            rows["l"].append(limb.home_length)
+            rows["x1"].append(first.direction)
+            rows["x2"].append(second.direction)
+            rows["i1"].append(model.joints[first.joint_id].idx_q)
+            rows["i2"].append(model.joints[second.joint_id].idx_q)
+            rows["ip"].append(-1 if prismatic is None else model.joints[prismatic].idx_q)
+        return cls(
+            base_points=np.array(rows["a"]),
+            home_directions=np.array(rows["d"]),
+            home_lengths=np.array(rows["l"]),
+            solver=TwoAxisSolver.of(np.array(rows["x1"]), np.array(rows["x2"]), np.array(rows["d"])),
+            q_index1=np.array(rows["i1"], dtype=np.intp),
+            q_index2=np.array(rows["i2"], dtype=np.intp),
+            q_index_prismatic=np.array(rows["ip"], dtype=np.intp),
+        )
 
 
 def _newton_refine(mech: Mechanism, q: NDArray[np.float64], target: pin.SE3) -> NDArray[np.float64]:
@@ -201,7 +257,7 @@ def solve_forward(mech: Mechanism, actuator_lengths: Mapping[str, float] | Seque
         if np.abs(r).max() < 1e-13:
             break
         s = legs / lengths[:, None]
-        jac = np.hstack([s, np.cross(b_rel, s)])  # rows: (s_i; b_i x s_i)^T
+        jac = np.hstack([s, cross(b_rel, s)])  # rows: (s_i; b_i x s_i)^T
         step = -np.linalg.lstsq(jac, r, rcond=None)[0]
         position = position + step[:3]
         rotation = rotation_vector_to_matrix(step[3:]) @ rotation

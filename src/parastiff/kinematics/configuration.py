@@ -11,16 +11,20 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import SingularConfigurationError
-from ..screws import complement_in, move_twist_reference, normalise_line_wrench, reciprocal_wrenches, rotation_twists_about, twist_rank
-from ..spatial import Pose
-from ..stiffness import LimbStiffnessInput, StiffnessResult, analyze_limbs, limb_compliance, stiffness_matrix
+from ..screws import move_twist_reference, normalise_line_wrenches, spherical_joint_twists, split_wrench_batch, twist_rank
+from ..spatial import Pose, cross
+from ..stiffness import LimbSet, StiffnessResult, analyze_limb_sets, limb_compliances, stiffness_matrix
 from ..stiffness.assembly import MAX_CONDITION
+from .limb_batch import LimbBatch
 
 if TYPE_CHECKING:
     from .limb import Limb
     from .mechanism import Mechanism
 
 Matrix = NDArray[np.float64]
+
+GIMBAL_LOCK_TOLERANCE = 1e-6
+"""Smallest |w1 x w2| (U joint) or |det(w1, w2, w3)| (S joint) of unit axes accepted."""
 
 
 @dataclass(frozen=True)
@@ -30,8 +34,8 @@ class LimbKinematics:
     Attributes:
         base_point: A [m].
         platform_point: B [m].
-        twists: 6 x m twists the limb allows the platform, (v; w) (its joints and
-            its spherical closure).
+        twists: 6 x m twists the limb allows the platform, (v; w): its joints, then
+            the three rotations of its spherical closure.
         constraint_wrenches: 6 x c wrenches reciprocal to every twist.
         actuation_wrenches: 6 x a wrenches reciprocal to the passive twists but not
             to the actuated one.
@@ -54,13 +58,34 @@ class LimbKinematics:
         return float(np.linalg.norm(self.platform_point - self.base_point))
 
 
+@dataclass(frozen=True)
+class _BatchKinematics:
+    """Wrench systems of one :class:`LimbBatch` (stacked, g limbs)."""
+
+    batch: LimbBatch
+    base_points: Matrix  # g x 3
+    platform_points: Matrix  # g x 3
+    twists: Matrix  # g x 6 x m
+    constraint: Matrix  # g x 6 x c
+    actuation: Matrix  # g x 6 x a
+
+    @property
+    def wrench_systems(self) -> Matrix:
+        return np.concatenate([self.constraint, self.actuation], axis=2)
+
+
 class Configuration:
     """A mechanism with all its loops closed at one platform pose.
+
+    Everything the stiffness analysis needs (frame positions, limb Jacobians) is
+    read off Pinocchio once, when the configuration is made; the object holds
+    plain arrays afterwards.
 
     Attributes:
         mechanism: the :class:`~parastiff.Mechanism`.
         q: Pinocchio joint coordinates (read-only).
         pose: the platform pose.
+        reference_point: the platform reference point in the base frame [m].
     """
 
     def __init__(self, mechanism: Mechanism, q: ArrayLike, pose: Pose) -> None:
@@ -69,107 +94,122 @@ class Configuration:
         q_array.setflags(write=False)
         self.q = q_array
         self.pose = pose
-        model, data = mechanism.model, mechanism.model.createData()
+        model, data = mechanism.model, mechanism.data
         pin.computeJointJacobians(model, data, self.q)
         pin.updateFramePlacements(model, data)
-        self._data = data
-
-    @property
-    def reference_point(self) -> NDArray[np.float64]:
-        """The platform reference point in the base frame [m]."""
-        return self._data.oMf[self.mechanism.platform_frame_id].translation.copy()
+        self.reference_point = data.oMf[mechanism.platform_frame_id].translation.copy()
+        frames = [limb.end_frame_id for limb in mechanism.limbs]
+        self._platform_points = np.array([data.oMf[f].translation for f in frames])
+        full = [pin.getFrameJacobian(model, data, f, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED) for f in frames]
+        self._batch_jacobians = []
+        for batch in mechanism.limb_batches:
+            idx = list(batch.indices)
+            jac = np.stack([full[i][:, cols] for i, cols in zip(idx, batch.velocity_columns, strict=True)])
+            self._batch_jacobians.append(move_twist_reference(jac, self._platform_points[idx], self.reference_point))
 
     def frame_placement(self, frame: str) -> pin.SE3:
         """Placement of a Pinocchio frame (a URDF link or joint name) in the base frame."""
         model = self.mechanism.model
         if not model.existFrame(frame):
             raise KeyError(f"no frame {frame!r}")
-        return self._data.oMf[model.getFrameId(frame)].copy()
+        data = model.createData()
+        pin.framesForwardKinematics(model, data, self.q)
+        return data.oMf[model.getFrameId(frame)].copy()
 
     def limb_jacobian(self, limb: Limb) -> Matrix:
-        """6 x n_joints twist Jacobian of the limb's platform joint centre B with respect to
-        its own joints, base-frame axes, reference point moved to the platform reference point."""
-        model = self.mechanism.model
-        full = pin.getFrameJacobian(model, self._data, limb.end_frame_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        columns = [model.joints[j].idx_v for j in limb.joint_ids]
-        b = self._data.oMf[limb.end_frame_id].translation
-        return move_twist_reference(full[:, columns], b, self.reference_point)
+        """Twist Jacobian (6 x n_joints) of the limb's platform joint centre B with respect to its own joints.
+
+        Base-frame axes, reference point moved to the platform reference point.
+        """
+        index = self.mechanism.limbs.index(limb)
+        for batch, jac in zip(self.mechanism.limb_batches, self._batch_jacobians, strict=True):
+            if index in batch.indices:
+                return jac[batch.indices.index(index)].copy()
+        raise KeyError(limb.name)
+
+    @cached_property
+    def _batches(self) -> tuple[_BatchKinematics, ...]:
+        mech = self.mechanism
+        p = self.reference_point
+        out = []
+        for batch, jac in zip(mech.limb_batches, self._batch_jacobians, strict=True):
+            idx = list(batch.indices)
+            names = [mech.limbs[i].name for i in idx]
+            _check_gimbal_lock(batch, jac, names, [mech.limbs[i] for i in idx])
+            b = self._platform_points[idx]
+            a = np.array([mech.limbs[i].base_point for i in idx])
+            twists = np.concatenate([jac, spherical_joint_twists(b, p)], axis=2) if batch.closed else jac
+            constraint, actuation, regular = split_wrench_batch(twists, batch.actuated_column)
+            if not regular.all():
+                bad = ", ".join(n for n, ok in zip(names, regular, strict=True) if not ok)
+                raise SingularConfigurationError(f"limbs {bad}: the wrench system changes at this pose (a singularity of the limb)")
+            axis = b - a
+            if constraint.shape[2] == 1:
+                constraint = normalise_line_wrenches(constraint[:, :, 0], axis)[:, :, None]
+            if actuation.shape[2] == 1:
+                actuation = normalise_line_wrenches(actuation[:, :, 0], axis)[:, :, None]
+            out.append(_BatchKinematics(batch, a, b, twists, constraint, actuation))
+        return tuple(out)
 
     @cached_property
     def limbs(self) -> tuple[LimbKinematics, ...]:
-        """Every limb's kinematics and wrench systems at this configuration."""
-        return tuple(self._limb_kinematics(limb) for limb in self.mechanism.limbs)
+        """Every limb's kinematics and wrench systems at this configuration.
 
-    def _limb_kinematics(self, limb: Limb) -> LimbKinematics:
-        p = self.reference_point
-        b = self._data.oMf[limb.end_frame_id].translation.copy()
-        joint_twists = self.limb_jacobian(limb)
-        twists = joint_twists if limb.closure_index is None else np.hstack([joint_twists, rotation_twists_about(b, p)])
-        self._check_groups(limb, joint_twists)
-        actuated = limb.actuated_joint_id
-        constraint = reciprocal_wrenches(twists)
-        if actuated is None:
-            actuation = np.zeros((6, 0))
-        else:
-            k = list(limb.joint_ids).index(actuated)
-            passive = np.delete(twists, k, axis=1)
-            actuation = complement_in(reciprocal_wrenches(passive), constraint)
-        axis = (b - limb.base_point) / np.linalg.norm(b - limb.base_point)
-        if constraint.shape[1] == 1:
-            constraint = normalise_line_wrench(constraint[:, 0], axis)[:, None]
-        if actuation.shape[1] == 1:
-            actuation = normalise_line_wrench(actuation[:, 0], axis)[:, None]
-        return LimbKinematics(limb.base_point.copy(), b, twists, constraint, actuation)
-
-    def _check_groups(self, limb: Limb, joint_twists: Matrix) -> None:
-        offset = 0
-        for group in limb.groups:
-            n = len(group.joints)
-            if group.kind in ("U", "S") and twist_rank(joint_twists[:, offset : offset + n]) < n:
-                raise SingularConfigurationError(
-                    f"limb {limb.name}: its {group.kind} joint ({', '.join(j.name for j in group.joints)}) has lost rank "
-                    f"at this pose (gimbal lock of the revolute joints modelling it)"
-                )
-            offset += n
+        Raises:
+            SingularConfigurationError: a U or S joint modelled by revolute joints is
+                at gimbal lock, or a limb's wrench system changes (limb singularity).
+        """
+        found: dict[int, LimbKinematics] = {}
+        for bk in self._batches:
+            for g, i in enumerate(bk.batch.indices):
+                found[i] = LimbKinematics(bk.base_points[g], bk.platform_points[g], bk.twists[g], bk.constraint[g], bk.actuation[g])
+        return tuple(found[i] for i in range(len(self.mechanism.limbs)))
 
     @property
     def mobility(self) -> int:
         """6 minus the rank of all the limbs' constraint wrenches at this configuration."""
-        wrenches = np.hstack([limb.constraint_wrenches for limb in self.limbs])
+        wrenches = np.concatenate([bk.constraint.transpose(1, 0, 2).reshape(6, -1) for bk in self._batches], axis=1)
         return 6 - twist_rank(wrenches)
 
     @cached_property
-    def stiffness_inputs(self) -> tuple[LimbStiffnessInput, ...]:
-        """What the stiffness layer needs of every limb (wrench systems, compliances)."""
-        p = self.reference_point
+    def limb_sets(self) -> tuple[LimbSet, ...]:
+        """What the stiffness layer needs of every limb (wrench systems, compliances), batched."""
+        mech = self.mechanism
         out = []
-        for limb, kin in zip(self.mechanism.limbs, self.limbs, strict=True):
-            j = kin.wrench_system
-            c = limb_compliance(j, kin.base_point, kin.platform_point, p, limb.rod, limb.name)
-            out.append(LimbStiffnessInput(limb.name, limb.type, j, c, kin.base_point, kin.platform_point, limb.actuated))
+        for bk in self._batches:
+            idx = bk.batch.indices
+            limbs = [mech.limbs[i] for i in idx]
+            names = tuple(limb.name for limb in limbs)
+            j = bk.wrench_systems
+            c = limb_compliances(j, bk.base_points, bk.platform_points, self.reference_point, tuple(limb.rod for limb in limbs), names)
+            out.append(LimbSet(idx, names, tuple(limb.type for limb in limbs), j, c, bk.base_points, bk.platform_points, tuple(limb.actuated for limb in limbs)))
         return tuple(out)
 
     @property
     def stiffness_matrix(self) -> Matrix:
         """K (6 x 6) about the platform reference point, base-frame axes (eq. 11)."""
-        inputs = self.stiffness_inputs
-        return stiffness_matrix([i.wrench_system for i in inputs], [i.compliance for i in inputs])
+        return stiffness_matrix(self.limb_sets)
 
     def analyze(self, wrench: ArrayLike, max_condition: float = MAX_CONDITION) -> StiffnessResult:
         """Deflection, limb forces, strain energies and VWI under ``wrench`` = (F [N]; M [N m]).
 
         The wrench acts on the platform at its reference point, in base-frame axes.
+
+        Raises:
+            InvalidInputError: the wrench is not six finite numbers.
+            SingularConfigurationError: K is ill-conditioned or a limb is singular.
         """
-        return analyze_limbs(self.stiffness_inputs, wrench, self.mechanism.characteristic_length, max_condition)
+        return analyze_limb_sets(self.limb_sets, wrench, self.mechanism.characteristic_length, max_condition)
 
     def limb_lengths(self) -> NDArray[np.float64]:
         """|A_i B_i| of every limb [m]."""
-        return np.array([kin.length for kin in self.limbs])
+        a = np.array([limb.base_point for limb in self.mechanism.limbs])
+        return np.linalg.norm(self._platform_points - a, axis=1)
 
     def closure_residual(self) -> float:
         """Largest distance [m] between the two points of any closure."""
         mech = self.mechanism
-        data = mech.model.createData()
+        data = mech.data
         pin.forwardKinematics(mech.model, data, self.q)
         worst = 0.0
         for cm in mech.constraint_models:
@@ -177,3 +217,22 @@ class Configuration:
             p2 = data.oMi[cm.joint2_id].act(cm.joint2_placement.translation)
             worst = max(worst, float(np.linalg.norm(p1 - p2)))
         return worst
+
+
+def _check_gimbal_lock(batch: LimbBatch, jacobians: Matrix, names: list[str], limbs: list[Limb]) -> None:
+    """Raise when a U or S joint made of revolute joints has lost rank (gimbal lock)."""
+    for number, (offset, size) in enumerate(batch.revolute_groups):
+        w = jacobians[:, 3:, offset : offset + size]  # g x 3 x size: unit axes
+        if size == 2:
+            c = cross(w[:, :, 0], w[:, :, 1])
+            measure = np.sqrt((c * c).sum(axis=1))
+        else:
+            measure = np.abs(np.linalg.det(w))
+        locked = np.flatnonzero(measure < GIMBAL_LOCK_TOLERANCE)
+        if locked.size:
+            g = int(locked[0])
+            group = [grp for grp in limbs[g].groups if grp.kind in ("U", "S")][number]
+            raise SingularConfigurationError(
+                f"limb {names[g]}: its {group.kind} joint ({', '.join(j.name for j in group.joints)}) has lost rank "
+                f"at this pose (gimbal lock of the revolute joints modelling it, measure {measure[g]:.2g})"
+            )

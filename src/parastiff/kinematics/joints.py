@@ -25,6 +25,7 @@ class JointAxis:
         kind: "R" (revolute) or "P" (prismatic).
         direction: unit axis direction.
         point: a point of the axis line [m] (the joint origin).
+
     """
 
     joint_id: int

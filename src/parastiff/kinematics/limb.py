@@ -32,6 +32,7 @@ class Limb:
         platform_point_local: B in the platform reference frame [m].
         home_length: |B - A| in the model's zero configuration [m].
         rod: elastic data of the rod.
+
     """
 
     name: str
@@ -75,6 +76,7 @@ def infer_limb_type(name: str, groups: list[JointGroup], closed_by_sphere: bool)
         name: limb name for the message.
         groups: the limb's tree joints, grouped, base to tip.
         closed_by_sphere: whether a spherical loop closure ends the limb.
+
     """
     letters = [g.kind for g in groups] + (["S"] if closed_by_sphere else [])
     found = "".join(letters) if all(len(k) == 1 for k in letters) else "-".join(letters)

@@ -31,6 +31,7 @@ def load_mechanism(path: str | Path, sidecar: str | Path | None = None, name: st
             extension elements. By default ``<stem>.parastiff.toml`` beside the URDF
             is used when it exists.
         name: the mechanism's name (default: the file's stem).
+
     """
     path = Path(path)
     try:

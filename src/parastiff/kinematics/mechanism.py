@@ -13,6 +13,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..modelfile import ModelExtension
 from ..spatial import Pose
 from .limb import Limb
+from .limb_batch import LimbBatch, batch_limbs
 
 if TYPE_CHECKING:
     from .configuration import Configuration
@@ -37,6 +38,7 @@ class Mechanism:
         free_flyer_id: joint index of the platform's floating joint, or None when the
             platform hangs from the end of a limb.
         limbs: the limbs, in file order.
+
     """
 
     name: str
@@ -48,6 +50,11 @@ class Mechanism:
     free_flyer_id: int | None
     limbs: tuple[Limb, ...]
     data: pin.Data = field(init=False, repr=False)
+    limb_velocity_columns: tuple[list[int], ...] = field(init=False, repr=False)
+    limb_batches: tuple[LimbBatch, ...] = field(init=False, repr=False)
+    strokes: tuple[list[float] | None, ...] = field(init=False, repr=False)
+    closed_form: Any = field(init=False, repr=False)
+    closed_form_local_points: NDArray[np.float64] = field(init=False, repr=False)
     constraint_datas: Any = field(init=False, repr=False)
     home_pose: Pose = field(init=False)
     characteristic_length: float = field(init=False)
@@ -61,6 +68,13 @@ class Mechanism:
         pin.framesForwardKinematics(self.model, self.data, pin.neutral(self.model))
         home = self.data.oMf[self.platform_frame_id]
         self.home_pose = Pose.from_matrix(home.rotation, home.translation)
+        self.limb_velocity_columns = tuple([self.model.joints[j].idx_v for j in limb.joint_ids] for limb in self.limbs)
+        self.limb_batches = batch_limbs(self.model, self.limbs)
+        self.strokes = tuple(self._stroke_of(limb) for limb in self.limbs)
+        from .closure import ClosedFormStart
+
+        self.closed_form = ClosedFormStart.of(self)
+        self.closed_form_local_points = np.array([limb.platform_point_local for limb in self.limbs])
         radii = [float(np.linalg.norm(limb.platform_point_local)) for limb in self.limbs]
         self.characteristic_length = max(float(np.mean(radii)), 1e-3)
 
@@ -109,6 +123,7 @@ class Mechanism:
             InconsistentPoseError: a full pose violates the constraints of a
                 mechanism with fewer than six DOF.
             ClosureFailedError: the residual stayed above 1e-10 m.
+
         """
         from .closure import solve_at_pose
 
@@ -122,6 +137,7 @@ class Mechanism:
             actuator_lengths: one length per actuated limb, in limb order, or a
                 mapping of actuated limb names to lengths.
             initial: where the Newton iteration starts (default: the home pose).
+
         """
         from .closure import solve_forward
 
@@ -165,7 +181,10 @@ class Mechanism:
 
     def stroke(self, limb_name: str) -> list[float] | None:
         """[min, max] length |A B| [m] that the limb's prismatic limits allow, or None (US)."""
-        limb = self.limb(limb_name)
+        stroke = self.strokes[self.limbs.index(self.limb(limb_name))]
+        return None if stroke is None else list(stroke)
+
+    def _stroke_of(self, limb: Limb) -> list[float] | None:
         j = limb.actuated_joint_id
         if j is None:
             return None

@@ -31,6 +31,7 @@ def parse_urdf_xml(text: str, source: str) -> Element:
     Raises:
         ModelFormatError: malformed XML, any entity declaration, or a root that is
             not ``<robot>``.
+
     """
     try:
         root = SafeET.fromstring(text, forbid_dtd=False, forbid_entities=True, forbid_external=True)

@@ -33,6 +33,7 @@ class LimbResult:
         platform_point: B, the platform joint centre in the base frame [m].
         compliance: C_i [m/N for a line wrench] (eq. 5).
         actuated: whether the limb has an actuated (prismatic) joint.
+
     """
 
     name: str
@@ -80,6 +81,7 @@ class StiffnessResult:
         vwi: virtual work stiffness index 1 / (W^T K^-1 W) [1/J] (eq. 17).
         condition_number: 2-norm condition number of K after scaling its rotational
             rows and columns by the characteristic length (dimensionless).
+
     """
 
     stiffness_matrix: NDArray[np.float64]
