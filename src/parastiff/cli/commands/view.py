@@ -1,0 +1,147 @@
+"""``parastiff view``: the mechanism, its limb forces and its deflection in Meshcat.
+
+Live (default): starts a Meshcat server, draws the scene, prints the URL and waits
+for Ctrl-C (or ``--duration`` seconds); the server is stopped on the way out,
+also on Ctrl-C, SIGTERM or an error. ``--static out.html`` writes one
+self-contained page instead. ``--sweep END`` animates the poses from ``--pose`` to
+END (or the poses listed in a file).
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import signal
+import sys
+import time
+import webbrowser
+from collections.abc import Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ... import load
+from ...errors import InvalidInputError
+from ..parsing import parse_pose, parse_vector
+from .common import add_model_argument, add_pose_wrench_arguments
+
+DEFAULT_FRAMES = 30
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Register the subcommand."""
+    p = sub.add_parser("view", help="show the pose, limb forces and deflection in a browser (Meshcat)")
+    add_model_argument(p)
+    add_pose_wrench_arguments(p)
+    p.add_argument("--static", metavar="OUT.html", default=None, help="write one self-contained HTML file instead of serving a live page")
+    p.add_argument("--open", action="store_true", help="open the live page in the default browser")
+    p.add_argument(
+        "--sweep",
+        metavar="END",
+        default=None,
+        help="animate a path of poses: an end pose (same form as --pose; the path runs from --pose to it) or a file with one pose per line",
+    )
+    p.add_argument("--frames", type=int, default=DEFAULT_FRAMES, help=f"frames of a sweep from --pose to END (default {DEFAULT_FRAMES})")
+    p.add_argument("--fps", type=float, default=10.0, help="frames per second of a sweep (default 10)")
+    p.add_argument(
+        "--force-scale", type=float, default=None, help="arrow length per newton [m/N] (default: the largest limb force half a limb long)"
+    )
+    p.add_argument(
+        "--deflection-scale", type=float, default=None, help="magnification of the ghost's deflection (default: chosen and printed)"
+    )
+    p.add_argument("--no-ghost", action="store_true", help="do not draw the deflected platform")
+    p.add_argument("--duration", type=float, default=None, help="serve the live page for this many seconds, then stop (default: Ctrl-C)")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the subcommand."""
+    from ...viewer import SceneOptions, ViewerSession, build_scene, build_sweep, show, show_sweep, write_static_html, write_static_sweep
+
+    if args.duration is not None and not args.duration >= 0:
+        raise InvalidInputError(f"--duration must be >= 0 seconds, got {args.duration}")
+    wrench = parse_vector(args.wrench, 6, "--wrench")
+    options = SceneOptions(force_scale=args.force_scale, deflection_scale=args.deflection_scale, ghost=not args.no_ghost)
+    mech = load(args.model, sidecar=args.sidecar)
+    start: Any = mech.home_pose.as_vector() if args.pose is None else parse_pose(args.pose)
+
+    if args.sweep is not None:
+        poses = sweep_poses(start, args.sweep, args.frames)
+        sweep = build_sweep(mech, poses, wrench, options, fps=args.fps)
+        legend = sweep.scenes[0].legend()
+        summary = f"{mech.name}: sweep of {len(poses)} poses at {args.fps:g} fps"
+    else:
+        cfg = mech.at(start)
+        result = cfg.analyze(wrench)
+        legend = build_scene(cfg, result, options).legend()
+        summary = f"{mech.name} at pose {', '.join(f'{v + 0.0:.6g}' for v in cfg.pose.as_vector())} [m, rad]"
+
+    if args.static is not None:
+        out = Path(args.static)
+        if args.sweep is not None:
+            write_static_sweep(out, sweep)
+        else:
+            write_static_html(out, cfg, result, options)
+        print(f"{summary}\n{legend}\nwrote {out}")
+        return 0
+
+    with _stop_on_sigterm(), ViewerSession() as session:
+        if args.sweep is not None:
+            show_sweep(sweep, viewer=session)
+        else:
+            show(cfg, result, viewer=session, options=options)
+        print(f"{summary}\n{legend}")
+        print(f"open {session.url}  (Meshcat server pid {session.process.pid}; Ctrl-C stops it)", flush=True)
+        if args.open:
+            webbrowser.open(session.url, new=2)
+        _wait(session, args.duration)
+    return 0
+
+
+def sweep_poses(start: Any, end_text: str, frames: int) -> list[Any]:
+    """The poses of ``--sweep``: from ``start`` to the pose ``end_text`` in ``frames`` steps, or the lines of a file."""
+    path = Path(end_text)
+    if path.is_file():
+        lines = [line.split("#")[0].strip() for line in path.read_text(encoding="utf-8").splitlines()]
+        poses = [parse_pose(line) for line in lines if line]
+        if len(poses) < 2:
+            raise InvalidInputError(f"--sweep {path}: needs at least 2 poses, one per line, found {len(poses)}")
+        return poses
+    if frames < 2:
+        raise InvalidInputError(f"--frames must be at least 2, got {frames}")
+    end = parse_pose(end_text)
+    if isinstance(start, Mapping) != isinstance(end, Mapping) or (isinstance(end, Mapping) and set(start) != set(end)):
+        raise InvalidInputError("--sweep: give the end pose in the same form as --pose (six numbers, or the same name=value coordinates)")
+    if isinstance(end, Mapping):
+        keys = list(end)
+        values = np.linspace([start[k] for k in keys], [end[k] for k in keys], frames)
+        return [dict(zip(keys, (float(v) for v in row), strict=True)) for row in values]
+    return list(np.linspace(np.asarray(start, dtype=float), np.asarray(end, dtype=float), frames))
+
+
+def _wait(session: Any, duration: float | None) -> None:
+    deadline = None if duration is None else time.monotonic() + duration
+    while deadline is None or time.monotonic() < deadline:
+        if not session.running:
+            sys.stderr.write("parastiff: the Meshcat server stopped\n")
+            return
+        time.sleep(0.2 if deadline is None else max(0.0, min(0.2, deadline - time.monotonic())))
+
+
+@contextlib.contextmanager
+def _stop_on_sigterm() -> Iterator[None]:
+    """Turn SIGTERM into KeyboardInterrupt while serving, so that the server is stopped on the way out."""
+
+    def interrupt(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGTERM, interrupt)
+    except ValueError:  # not the main thread: leave signals alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
