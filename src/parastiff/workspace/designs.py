@@ -1,0 +1,65 @@
+"""Design variants of a built-in model: xacro arguments in, :class:`BatchGeometry` out."""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping, Sequence
+
+from ..batch import BatchGeometry
+from ..build import render_template
+from ..builtin import builtin_models, xacro_dir
+from ..errors import InvalidInputError, UnknownModelError
+from ..kinematics import load_mechanism_from_string
+
+ALIASES = {"beta0": ("base_beta0", "platform_beta0")}
+"""Design parameters that set several template arguments at once: ``beta0`` sets
+the long-side centre angle of base and platform together [deg]."""
+
+
+def design_grid(parameters: Mapping[str, Sequence[float | str]]) -> list[dict[str, str]]:
+    """The cartesian product of parameter values, as xacro argument mappings.
+
+    ``design_grid({"beta0": [80, 100], "diameter": [0.05, 0.06]})`` gives four
+    designs. Names are the template's arguments (lengths in m, angles in deg,
+    moduli in Pa), plus :data:`ALIASES`.
+    """
+    names = list(parameters)
+    designs = []
+    for values in itertools.product(*(parameters[n] for n in names)):
+        design: dict[str, str] = {}
+        for name, value in zip(names, values, strict=True):
+            for target in ALIASES.get(name, (name,)):
+                design[target] = str(value)
+        designs.append(design)
+    return designs
+
+
+def design_geometry(design: Mapping[str, str], base_model: str = "paper_6sps") -> BatchGeometry:
+    """Render ``base_model``'s template with its arguments updated by ``design`` and extract the geometry.
+
+    Raises:
+        UnknownModelError: ``base_model`` is not a built-in model.
+        InvalidInputError: ``design`` names an argument the template does not declare.
+
+    """
+    models = {m.name: m for m in builtin_models()}
+    if base_model not in models:
+        raise UnknownModelError(f"unknown built-in model {base_model!r}; available: {', '.join(models)}")
+    model = models[base_model]
+    template = xacro_dir() / model.template
+    declared = _declared_arguments(template.read_text(encoding="utf-8"))
+    unknown = sorted(set(design) - declared)
+    if unknown:
+        raise InvalidInputError(
+            f"design parameters {', '.join(unknown)} are not arguments of {model.template}; arguments: {', '.join(sorted(declared))}"
+        )
+    text = render_template(template, {**model.args, **design}, robot_name=base_model)
+    label = ",".join(f"{k}={v}" for k, v in sorted(design.items()))
+    mech = load_mechanism_from_string(text, source=f"{base_model}[{label}]", name=f"{base_model}[{label}]")
+    return BatchGeometry.from_mechanism(mech)
+
+
+def _declared_arguments(text: str) -> set[str]:
+    import re
+
+    return set(re.findall(r'<xacro:arg\s+name="([^"]+)"', text))

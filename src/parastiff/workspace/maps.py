@@ -1,0 +1,177 @@
+"""VWI maps over a plane of the workspace: compute, and save as .npz and .csv."""
+
+from __future__ import annotations
+
+import io
+import os
+import tempfile
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..batch import analyze_many
+from ..build import write_atomically
+from ..errors import UnreachablePoseError
+from ..validation import finite_vector
+from .grid import UNITS, plane_grid
+
+if TYPE_CHECKING:
+    from ..kinematics.mechanism import Mechanism
+
+Array = NDArray[np.float64]
+MAP_CHUNK = 1 << 18
+"""Poses per chunk of a map (one progress step)."""
+
+
+@dataclass(frozen=True, eq=False)
+class WorkspaceMap:
+    """VWI (eq. 17) over a plane: ``vwi[j, i]`` at (u[i], v[j]), NaN where no result.
+
+    Attributes:
+        model: model name.
+        plane: plane name, e.g. "xy" or "roll-pitch".
+        u_name, v_name: the varying coordinates; u along the horizontal axis of a plot.
+        u, v: their values [m or rad].
+        fixed: the pose supplying the other coordinates [m, rad].
+        wrench: W = (F [N]; M [N m]).
+        vwi: (len(v), len(u)) [1/J]; NaN where unreachable or singular.
+        deflection: (len(v), len(u), 6) D = K^-1 W [m, rad].
+        status: (len(v), len(u)) codes of :mod:`parastiff.batch.status`.
+        poses: (len(v), len(u), 6) poses analysed (solved coordinates filled in).
+
+    """
+
+    model: str
+    plane: str
+    u_name: str
+    v_name: str
+    u: Array
+    v: Array
+    fixed: Array
+    wrench: Array
+    vwi: Array
+    deflection: Array
+    status: NDArray[np.int8]
+    poses: Array
+
+    @property
+    def reachable_fraction(self) -> float:
+        """Share of the grid with a result."""
+        return float(np.isfinite(self.vwi).mean())
+
+    def best(self) -> tuple[float, float, float]:
+        """(u, v, VWI) of the stiffest grid point for this wrench.
+
+        Raises:
+            UnreachablePoseError: no point of the grid has a result.
+
+        """
+        if not np.isfinite(self.vwi).any():
+            raise UnreachablePoseError(f"no pose of the {self.plane} map of {self.model} is reachable and regular")
+        j, i = np.unravel_index(int(np.nanargmax(self.vwi)), self.vwi.shape)
+        return float(self.u[i]), float(self.v[j]), float(self.vwi[j, i])
+
+    def units(self) -> dict[str, str]:
+        """Unit of every stored quantity."""
+        return {
+            self.u_name: UNITS[self.u_name],
+            self.v_name: UNITS[self.v_name],
+            "vwi": "1/J",
+            "deflection": "m, m, m, rad, rad, rad",
+            "wrench": "N, N, N, N m, N m, N m",
+        }
+
+
+def vwi_map(
+    mech: Mechanism,
+    plane: str,
+    ranges: Sequence[float],
+    steps: int | Sequence[int] = 201,
+    wrench: ArrayLike = (0.0, 0.0, -1.0, 0.0, 0.0, 0.0),
+    fixed: ArrayLike | None = None,
+    progress: Callable[[int, int], Any] | None = None,
+    **options: Any,
+) -> WorkspaceMap:
+    """VWI over a plane of poses, via :func:`parastiff.batch.analyze_many`.
+
+    Args:
+        mech: the mechanism.
+        plane: see :data:`parastiff.workspace.grid.PLANES`.
+        ranges: (u_min, u_max, v_min, v_max) [m or rad].
+        steps: samples per axis.
+        wrench: W = (F [N]; M [N m]) at the platform reference point.
+        fixed: pose of the other coordinates (default: the home pose).
+        progress: ``progress(done, total)`` per chunk.
+        options: passed to ``analyze_many`` (backend, solve...).
+
+    """
+    w = finite_vector(wrench, 6, "wrench")
+    base = mech.home_pose.as_vector() if fixed is None else finite_vector(fixed, 6, "fixed pose")
+    grid = plane_grid(plane, base, ranges, steps)
+    options.setdefault("chunk_size", MAP_CHUNK)
+    res = analyze_many(mech, grid.poses(), w, progress=progress, **options)
+    nu, nv = grid.shape
+    (u_name, u), (v_name, v) = grid.axes
+
+    def image(a: NDArray[Any]) -> NDArray[Any]:
+        out = np.swapaxes(a.reshape((nu, nv) + a.shape[1:]), 0, 1).copy()
+        out.setflags(write=False)
+        return out
+
+    return WorkspaceMap(
+        mech.name, plane, u_name, v_name, u, v, base, w, image(res.vwi), image(res.deflection), image(res.status), image(res.poses)
+    )
+
+
+def _replace_into(path: Path, payload: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(payload)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_npz(m: WorkspaceMap, path: str | Path) -> Path:
+    """Write the map's arrays (SI) and metadata to ``path`` (.npz), atomically."""
+    buffer = io.BytesIO()
+    np.savez_compressed(
+        buffer,
+        model=m.model,
+        plane=m.plane,
+        u_name=m.u_name,
+        v_name=m.v_name,
+        u=m.u,
+        v=m.v,
+        fixed=m.fixed,
+        wrench=m.wrench,
+        vwi=m.vwi,
+        deflection=m.deflection,
+        status=m.status,
+        poses=m.poses,
+        units=str(m.units()),
+    )
+    target = Path(path)
+    _replace_into(target, buffer.getvalue())
+    return target
+
+
+def save_csv(m: WorkspaceMap, path: str | Path) -> Path:
+    """Write one row per grid point: u, v, status, vwi, deflection (SI), atomically."""
+    uu, vv = np.meshgrid(m.u, m.v)
+    columns = [uu.ravel(), vv.ravel(), m.status.ravel().astype(float), m.vwi.ravel(), *m.deflection.reshape(-1, 6).T]
+    header = [f"{m.u_name} [{UNITS[m.u_name]}]", f"{m.v_name} [{UNITS[m.v_name]}]", "status (0 ok, 1 unreachable, 2 singular)", "vwi [1/J]"]
+    header += ["dx [m]", "dy [m]", "dz [m]", "droll [rad]", "dpitch [rad]", "dyaw [rad]"]
+    buffer = io.StringIO()
+    buffer.write(f"# {m.model}, plane {m.plane}, fixed pose {m.fixed.tolist()} [m, rad], wrench {m.wrench.tolist()} [N, N m]\n")
+    np.savetxt(buffer, np.column_stack(columns), delimiter=",", header=",".join(header), comments="", fmt="%.10g")
+    target = Path(path)
+    write_atomically(target, buffer.getvalue())
+    return target

@@ -1,0 +1,102 @@
+"""PNG heatmap of a VWI map: colour bar with units, contour lines, unreachable region masked, best pose marked."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import OptionalDependencyError
+from .grid import UNITS
+from .maps import WorkspaceMap
+
+LENGTH_SCALE = {"m": 1.0, "mm": 1e3}
+VWI_SCALE = {"m": (1.0, "1/J"), "mm": (1e-3, "1/mJ")}
+"""Display scales: in the paper's units (mm, unit of work 1 mJ) the VWI is 1e-3 times the SI value."""
+
+
+def _pyplot() -> Any:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as exc:
+        raise OptionalDependencyError("plotting a map needs matplotlib: pip install parastiff[plot]") from exc
+    return plt
+
+
+def plot_map(m: WorkspaceMap, path: str | Path, unit: str = "m", title: str | None = None, contours: int = 10) -> Path:
+    """Draw ``m`` into a PNG at ``path`` (temp file, then os.replace).
+
+    Args:
+        m: the map.
+        path: the .png to write.
+        unit: "m" (SI) or "mm" (display only: lengths in mm, VWI in 1/mJ as in the paper).
+        title: plot title (default: model, plane, wrench).
+        contours: number of contour lines.
+
+    Raises:
+        OptionalDependencyError: matplotlib is not installed.
+
+    """
+    plt = _pyplot()
+    length = LENGTH_SCALE[unit]
+    vwi_scale, vwi_unit = VWI_SCALE[unit]
+
+    def axis(name: str, values: np.ndarray) -> tuple[np.ndarray, str]:
+        if UNITS[name] == "m":
+            return values * length, f"{name} [{unit}]"
+        return values, f"{name} [rad]"
+
+    u, u_label = axis(m.u_name, m.u)
+    v, v_label = axis(m.v_name, m.v)
+    values = np.ma.masked_invalid(m.vwi * vwi_scale)
+    fig, ax = plt.subplots(figsize=(6.4, 5.2), dpi=120)
+    ax.set_facecolor("#d9d9d9")
+    mesh = ax.pcolormesh(u, v, values, shading="nearest", cmap="viridis")
+    bar = fig.colorbar(mesh, ax=ax)
+    bar.set_label(f"VWI [{vwi_unit}]")
+    if values.count() > 4 and float(values.max() - values.min()) > 0:
+        lines = ax.contour(u, v, values, levels=contours, colors="white", linewidths=0.6)
+        ax.clabel(lines, fontsize=6, fmt="%.3g")
+    if values.count():
+        bu, bv, best = m.best()
+        bu = bu * length if UNITS[m.u_name] == "m" else bu
+        bv = bv * length if UNITS[m.v_name] == "m" else bv
+        ax.plot(
+            [bu],
+            [bv],
+            marker="*",
+            markersize=14,
+            color="red",
+            markeredgecolor="black",
+            linestyle="none",
+            label=f"best: VWI {best * vwi_scale:.4g} {vwi_unit}",
+        )
+        ax.legend(loc="upper right", fontsize=7, framealpha=0.8)
+    masked = int((~np.isfinite(m.vwi)).sum())
+    ax.set_xlabel(u_label)
+    ax.set_ylabel(v_label)
+    w = ", ".join(f"{x:.4g}" for x in m.wrench)
+    ax.set_title(title or f"{m.model}: VWI over {m.plane}, W = [{w}] (N, N m)", fontsize=8)
+    if masked:
+        ax.text(0.01, 0.01, f"grey: unreachable or singular ({masked} of {m.vwi.size} points)", transform=ax.transAxes, fontsize=6)
+    ax.set_aspect("equal" if UNITS[m.u_name] == UNITS[m.v_name] else "auto")
+    fig.tight_layout()
+    target = Path(path)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".png", dir=target.parent)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, format="png")
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    finally:
+        plt.close(fig)
+    return target

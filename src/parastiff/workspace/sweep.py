@@ -1,0 +1,139 @@
+"""Design sweeps: worst and mean VWI over the reachable part of a workspace grid, per design.
+
+Work is split into tasks of one design and one chunk of the grid's flat indices.
+A task builds its poses from the grid description, runs the batched kernel and
+returns only (worst, sum, count, arg-worst), so memory stays bounded by the chunk
+size whatever the grid size: about 250 bytes a pose (poses, outputs, index
+arrays), i.e. ~130 MB for the default 2^19 poses per task. Locally the tasks run
+one after another with the parallel kernel; on a Dask cluster they run as
+futures with a bounded number in flight.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..batch import BatchGeometry, evaluate
+from ..batch.closure import solve_free_coordinates
+from ..batch.status import OK
+from ..validation import finite_vector
+from .designs import design_geometry
+from .grid import WorkspaceGrid
+
+Array = NDArray[np.float64]
+SWEEP_CHUNK = 1 << 19
+"""Poses per task (bounds a task's memory to ~130 MB)."""
+
+
+@dataclass(frozen=True)
+class ChunkStats:
+    """Reduction of one chunk: the smallest VWI, its flat index, the sum and count of VWI over OK poses."""
+
+    worst: float
+    worst_index: int
+    total: float
+    count: int
+    evaluated: int
+
+    @staticmethod
+    def combine(parts: Sequence[ChunkStats]) -> ChunkStats:
+        """Reduce several chunks' statistics into one."""
+        worst = min(parts, key=lambda p: p.worst)
+        return ChunkStats(
+            worst.worst, worst.worst_index, sum(p.total for p in parts), sum(p.count for p in parts), sum(p.evaluated for p in parts)
+        )
+
+
+@dataclass(frozen=True)
+class DesignResult:
+    """Stiffness of one design over the grid.
+
+    Attributes:
+        design: the template arguments that differ from the base model.
+        worst_vwi: smallest VWI over the reachable, regular poses [1/J] (NaN if none).
+        mean_vwi: mean VWI over them [1/J].
+        worst_pose: the pose of the worst VWI [m, rad] (NaN if none).
+        reachable_fraction: share of the grid that is reachable and regular.
+        poses: number of poses evaluated.
+
+    """
+
+    design: dict[str, str]
+    worst_vwi: float
+    mean_vwi: float
+    worst_pose: Array
+    reachable_fraction: float
+    poses: int
+
+
+def chunk_stats(
+    geometry: BatchGeometry, grid: WorkspaceGrid, start: int, stop: int, wrench: Array, parallel: bool = True, backend: str = "auto"
+) -> ChunkStats:
+    """Evaluate poses start..stop-1 of ``grid`` and reduce them (the task of a sweep)."""
+    poses, converged = solve_free_coordinates(geometry, grid.poses(start, stop), geometry.default_solved)
+    out = evaluate(geometry, poses, wrench, backend=backend, parallel=parallel)
+    ok = (out["status"] == OK) & converged
+    vwi = out["vwi"]
+    if not ok.any():
+        return ChunkStats(float("inf"), -1, 0.0, 0, stop - start)
+    masked = np.where(ok, vwi, np.inf)
+    i = int(np.argmin(masked))
+    return ChunkStats(float(masked[i]), start + i, float(vwi[ok].sum()), int(ok.sum()), stop - start)
+
+
+def _result(design: Mapping[str, str], grid: WorkspaceGrid, stats: ChunkStats) -> DesignResult:
+    if stats.count == 0:
+        return DesignResult(dict(design), float("nan"), float("nan"), np.full(6, np.nan), 0.0, stats.evaluated)
+    pose = grid.poses(stats.worst_index, stats.worst_index + 1)[0]
+    return DesignResult(dict(design), stats.worst, stats.total / stats.count, pose, stats.count / stats.evaluated, stats.evaluated)
+
+
+def sweep_designs(
+    designs: Sequence[Mapping[str, str]],
+    grid: WorkspaceGrid,
+    wrench: ArrayLike = (0.0, 0.0, -1.0, 0.0, 0.0, 0.0),
+    *,
+    base_model: str = "paper_6sps",
+    scheduler: str | Any | None = None,
+    chunk_size: int = SWEEP_CHUNK,
+    backend: str = "auto",
+    progress: Callable[[int, int], Any] | None = None,
+    geometries: Sequence[BatchGeometry] | None = None,
+) -> list[DesignResult]:
+    """Worst and mean VWI of every design over the reachable part of ``grid``.
+
+    Args:
+        designs: template-argument mappings (see :func:`~parastiff.workspace.designs.design_grid`).
+        grid: the workspace grid, the same for every design.
+        wrench: W = (F [N]; M [N m]).
+        base_model: the built-in model whose template and arguments the designs modify.
+        scheduler: None to run here, or a Dask scheduler address ("tcp://host:8786")
+            or a ``distributed.Client``.
+        chunk_size: poses per task.
+        backend: kernel backend ("auto", "numba", "numpy").
+        progress: ``progress(done, total)`` in poses.
+        geometries: the designs' geometries when already built (skips rendering).
+
+    """
+    w = finite_vector(wrench, 6, "wrench")
+    geoms = list(geometries) if geometries is not None else [design_geometry(d, base_model) for d in designs]
+    tasks = [(k, start, stop) for k in range(len(geoms)) for start, stop in grid.chunks(chunk_size)]
+    total = grid.size * len(geoms)
+    if scheduler is None:
+        parts: dict[int, list[ChunkStats]] = {k: [] for k in range(len(geoms))}
+        done = 0
+        for k, start, stop in tasks:
+            parts[k].append(chunk_stats(geoms[k], grid, start, stop, w, parallel=True, backend=backend))
+            done += stop - start
+            if progress is not None:
+                progress(done, total)
+    else:
+        from .distributed import run_tasks
+
+        parts = run_tasks(scheduler, geoms, grid, tasks, w, backend, progress, total)
+    return [_result(design, grid, ChunkStats.combine(parts[k])) for k, design in enumerate(designs)]

@@ -1,0 +1,69 @@
+"""Design sweeps: reduction against a direct evaluation, and the Dask path against the local one."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import parastiff
+from parastiff.errors import InvalidInputError
+from parastiff.workspace import WorkspaceGrid, design_geometry, design_grid, sweep_designs
+
+from .conftest import require_module
+
+DESIGNS = design_grid({"beta0": [80, 110], "diameter": [0.05, 0.06]})
+
+
+@pytest.fixture(scope="module")
+def grid(paper_mech):
+    axes = {"x": np.linspace(-0.15, 0.15, 31), "y": np.linspace(-0.15, 0.15, 31), "yaw": np.linspace(-0.4, 0.4, 9)}
+    return WorkspaceGrid.product(axes, paper_mech.home_pose.as_vector())
+
+
+@pytest.fixture(scope="module")
+def geometries():
+    return [design_geometry(d) for d in DESIGNS]
+
+
+def test_design_grid_expands_aliases():
+    assert DESIGNS[0] == {"base_beta0": "80", "platform_beta0": "80", "diameter": "0.05"}
+    assert len(DESIGNS) == 4
+
+
+def test_base_design_is_the_builtin_model(paper_mech):
+    g = design_geometry({})
+    np.testing.assert_allclose(g.base_points, np.array([limb.base_point for limb in paper_mech.limbs]), atol=1e-15)
+
+
+def test_unknown_design_parameter_raises():
+    with pytest.raises(InvalidInputError, match="not arguments of"):
+        design_geometry({"radius": "0.3"})
+
+
+def test_sweep_reduces_like_a_direct_evaluation(grid, geometries):
+    # chunk_size 1000 splits every design's 8649 poses into 9 chunks
+    results = sweep_designs(DESIGNS, grid, geometries=geometries, chunk_size=1000)
+    for g, r in zip(geometries, results, strict=True):
+        direct = parastiff.batch.analyze_many(g, grid.poses(), [0, 0, -1, 0, 0, 0])
+        ok = direct.ok
+        assert r.reachable_fraction == pytest.approx(ok.mean(), abs=0)
+        assert r.worst_vwi == pytest.approx(direct.vwi[ok].min(), rel=1e-12)
+        assert r.mean_vwi == pytest.approx(direct.vwi[ok].mean(), rel=1e-12)
+        np.testing.assert_allclose(r.worst_pose, grid.poses()[np.flatnonzero(ok)[np.argmin(direct.vwi[ok])]])
+    # rod area scales every limb stiffness: VWI grows as d^2, (0.06/0.05)^2 = 1.44
+    assert results[1].mean_vwi / results[0].mean_vwi == pytest.approx(1.44, rel=1e-12)
+
+
+def test_dask_cluster_gives_the_local_result(grid, geometries):
+    require_module("distributed", "pip install parastiff[distributed]")
+    from distributed import LocalCluster
+
+    local = sweep_designs(DESIGNS, grid, geometries=geometries, chunk_size=2000)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+        remote = sweep_designs(DESIGNS, grid, geometries=geometries, chunk_size=2000, scheduler=cluster.scheduler_address)
+    for a, b in zip(local, remote, strict=True):
+        assert a.design == b.design
+        assert a.worst_vwi == b.worst_vwi  # the same chunks, the same kernel: the minimum is bit-identical
+        assert a.mean_vwi == pytest.approx(b.mean_vwi, rel=1e-13)  # chunk sums added in another order
+        assert a.reachable_fraction == b.reachable_fraction
+        np.testing.assert_array_equal(a.worst_pose, b.worst_pose)
