@@ -65,7 +65,9 @@ def main() -> None:
     for name in ("paper_6sps", "hexapod_6ups", "hexapod_6ups_hanging", "stewart_6_3"):
         mech = parastiff.load(name)
         poses = random_poses(mech, POSES_PER_RUN)
-        print(f"{name:<22} at(pose).analyze(W): median {per_pose_ms(mech, poses, wrench):.3f} ms per pose ({REPEATS} runs x {POSES_PER_RUN} poses)")
+        print(
+            f"{name:<22} at(pose).analyze(W): median {per_pose_ms(mech, poses, wrench):.3f} ms per pose ({REPEATS} runs x {POSES_PER_RUN} poses)"
+        )
     print(f"parastiff analyze --json (fresh process): median {cli_wall_s():.3f} s wall ({REPEATS} runs)")
 
 

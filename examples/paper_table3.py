@@ -51,4 +51,6 @@ if __name__ == "__main__":
     print(markdown())
     print()
     for row in ROWS:
-        print(f"pose {row['pose']}: |paper translation| / |parastiff translation| = {row['translation_ratio']:.3f}; VWI = {row['vwi']:.4e} 1/J")
+        print(
+            f"pose {row['pose']}: |paper translation| / |parastiff translation| = {row['translation_ratio']:.3f}; VWI = {row['vwi']:.4e} 1/J"
+        )

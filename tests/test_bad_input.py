@@ -58,7 +58,9 @@ def test_closure_points_that_do_not_coincide(paper_text):
 def test_limb_that_is_neither_us_nor_ups(ups_text):
     # Turn leg2's universal joint into a single revolute joint: R-P-S.
     text = ups_text.replace('<joint name="leg2_u2" type="revolute">', '<joint name="leg2_u2" type="fixed">', 1)
-    with pytest.raises(parastiff.LimbTypeError, match=r"limb leg2: its joints leg2_u1 \(revolute\), leg2_p \(prismatic\) \+ spherical closure form RPS"):
+    with pytest.raises(
+        parastiff.LimbTypeError, match=r"limb leg2: its joints leg2_u1 \(revolute\), leg2_p \(prismatic\) \+ spherical closure form RPS"
+    ):
         load_mechanism_from_string(text)
 
 
@@ -69,7 +71,9 @@ def test_limb_naming_a_missing_closure(paper_text):
 
 
 def test_pose_out_of_reach_names_limb_length_and_stroke(paper_mech):
-    with pytest.raises(parastiff.UnreachablePoseError, match=r"limb leg1 \(SPS\) would need length 0\.90\d+ m, outside its stroke \[0\.3, 0\.6\] m"):
+    with pytest.raises(
+        parastiff.UnreachablePoseError, match=r"limb leg1 \(SPS\) would need length 0\.90\d+ m, outside its stroke \[0\.3, 0\.6\] m"
+    ):
         paper_mech.at([0, 0, 0.9, 0, 0, 0])
 
 

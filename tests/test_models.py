@@ -100,7 +100,9 @@ def test_forward_kinematics_inverts_the_inverse(all_mechs, name):
     mech = all_mechs[name]
     pose = POSES[name][0]
     cfg = mech.at(pose)
-    lengths = {kin_name: length for kin_name, length, limb in zip(mech.limb_names, cfg.limb_lengths(), mech.limbs, strict=True) if limb.actuated}
+    lengths = {
+        kin_name: length for kin_name, length, limb in zip(mech.limb_names, cfg.limb_lengths(), mech.limbs, strict=True) if limb.actuated
+    }
     again = mech.forward(lengths)
     # Newton converges to 1e-13 m in leg length; the pose follows to ~1e-11.
     assert np.abs(again.pose.as_vector() - cfg.pose.as_vector()).max() < 1e-9

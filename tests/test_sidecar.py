@@ -13,10 +13,20 @@ from parastiff.kinematics import load_mechanism
 
 
 def _sidecar_for(text: str) -> str:
-    lines = ['[platform]', 'link = "platform"', "xyz = [0.0, 0.0, 0.0]", ""]
-    for m in re.finditer(r'<loop_closure name="(\w+)" type="spherical">\s*<link1 link="(\w+)" xyz="([^"]+)"/>\s*<link2 link="(\w+)" xyz="([^"]+)"/>', text):
+    lines = ["[platform]", 'link = "platform"', "xyz = [0.0, 0.0, 0.0]", ""]
+    for m in re.finditer(
+        r'<loop_closure name="(\w+)" type="spherical">\s*<link1 link="(\w+)" xyz="([^"]+)"/>\s*<link2 link="(\w+)" xyz="([^"]+)"/>', text
+    ):
         name, l1, x1, l2, x2 = m.groups()
-        lines += ["[[closure]]", f'name = "{name}"', f'link1 = "{l1}"', f"xyz1 = [{', '.join(x1.split())}]", f'link2 = "{l2}"', f"xyz2 = [{', '.join(x2.split())}]", ""]
+        lines += [
+            "[[closure]]",
+            f'name = "{name}"',
+            f'link1 = "{l1}"',
+            f"xyz1 = [{', '.join(x1.split())}]",
+            f'link2 = "{l2}"',
+            f"xyz2 = [{', '.join(x2.split())}]",
+            "",
+        ]
         limb = name.rsplit("_", 1)[0]
         lines += ["[[limb]]", f'name = "{limb}"', f'closure = "{name}"', "young = 2.1e11", "shear = 8.0e10", "diameter = 0.06", ""]
     return "\n".join(lines)

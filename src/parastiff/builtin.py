@@ -56,7 +56,12 @@ def builtin_models() -> tuple[BuiltinModel, ...]:
     except (OSError, tomllib.TOMLDecodeError) as exc:
         raise ModelFormatError(f"{path}: cannot read the model list: {exc}") from exc
     return tuple(
-        BuiltinModel(name=name, template=str(entry["template"]), description=str(entry.get("description", "")), args={k: str(v) for k, v in entry.get("args", {}).items()})
+        BuiltinModel(
+            name=name,
+            template=str(entry["template"]),
+            description=str(entry.get("description", "")),
+            args={k: str(v) for k, v in entry.get("args", {}).items()},
+        )
         for name, entry in table.items()
     )
 

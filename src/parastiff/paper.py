@@ -1,5 +1,6 @@
-"""Data of the reference paper, "Elastostatic Stiffness Analysis for the US/UPS
-Parallel Manipulators" (Tables 1-3), in SI units.
+"""Data of the reference paper (Tables 1-3), in SI units.
+
+The paper: "Elastostatic Stiffness Analysis for the US/UPS Parallel Manipulators".
 
 Table 2's angles alpha, beta, gamma are read as URDF roll, pitch, yaw (the paper
 does not state its convention). Table 3 is kept for display beside parastiff's own

@@ -55,6 +55,7 @@ def split_wrench_batch(twists: Matrix, actuated: int | None, tolerance: float = 
         and a mask of the limbs whose wrench system is regular: the passive twists
         have the rank most limbs of the stack have, and the actuated twist does work
         on the wrenches the passive joints transmit.
+
     """
     g = twists.shape[0]
     passive = twists if actuated is None else np.concatenate([twists[:, :, :actuated], twists[:, :, actuated + 1 :]], axis=2)

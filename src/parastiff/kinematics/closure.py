@@ -17,7 +17,6 @@ from .inverse_geometry import TwoAxisSolver
 
 if TYPE_CHECKING:
     from .configuration import Configuration
-    from .limb import Limb
     from .mechanism import Mechanism
 
 CLOSURE_TOLERANCE = 1e-10
@@ -72,7 +71,11 @@ def _check_limb_lengths(mech: Mechanism, rotation: NDArray[np.float64], position
                 raise error(
                     f"limb {limb.name} ({limb.type}) would need length {length:.6g} m at this pose, "
                     f"but its length is fixed at {limb.home_length:.6g} m"
-                    + ("; give only the coordinates the mechanism can move in and let the rest be solved" if error is InconsistentPoseError else "")
+                    + (
+                        "; give only the coordinates the mechanism can move in and let the rest be solved"
+                        if error is InconsistentPoseError
+                        else ""
+                    )
                 )
         elif not (stroke[0] - LENGTH_TOLERANCE <= length <= stroke[1] + LENGTH_TOLERANCE):
             raise UnreachablePoseError(
@@ -142,6 +145,7 @@ class ClosedFormStart:
         solver: subproblem 2 for the two base-joint axes that turn each limb.
         q_index1, q_index2: their indices in q.
         q_index_prismatic: index of the prismatic joint in q, or -1.
+
     """
 
     base_points: NDArray[np.float64]
@@ -219,7 +223,9 @@ def _newton_refine(mech: Mechanism, q: NDArray[np.float64], target: pin.SE3) -> 
         q = pin.integrate(model, q, step)
     if residual < CLOSURE_TOLERANCE:
         return q
-    raise ClosureFailedError(f"{mech.name}: loop closure did not converge (largest residual {residual:.3g} m after {MAX_ITERATIONS} iterations)")
+    raise ClosureFailedError(
+        f"{mech.name}: loop closure did not converge (largest residual {residual:.3g} m after {MAX_ITERATIONS} iterations)"
+    )
 
 
 def _free_velocity_indices(mech: Mechanism) -> NDArray[np.intp]:

@@ -39,6 +39,7 @@ class LimbKinematics:
         constraint_wrenches: 6 x c wrenches reciprocal to every twist.
         actuation_wrenches: 6 x a wrenches reciprocal to the passive twists but not
             to the actuated one.
+
     """
 
     base_point: NDArray[np.float64]
@@ -86,6 +87,7 @@ class Configuration:
         q: Pinocchio joint coordinates (read-only).
         pose: the platform pose.
         reference_point: the platform reference point in the base frame [m].
+
     """
 
     def __init__(self, mechanism: Mechanism, q: ArrayLike, pose: Pose) -> None:
@@ -158,6 +160,7 @@ class Configuration:
         Raises:
             SingularConfigurationError: a U or S joint modelled by revolute joints is
                 at gimbal lock, or a limb's wrench system changes (limb singularity).
+
         """
         found: dict[int, LimbKinematics] = {}
         for bk in self._batches:
@@ -182,7 +185,18 @@ class Configuration:
             names = tuple(limb.name for limb in limbs)
             j = bk.wrench_systems
             c = limb_compliances(j, bk.base_points, bk.platform_points, self.reference_point, tuple(limb.rod for limb in limbs), names)
-            out.append(LimbSet(idx, names, tuple(limb.type for limb in limbs), j, c, bk.base_points, bk.platform_points, tuple(limb.actuated for limb in limbs)))
+            out.append(
+                LimbSet(
+                    idx,
+                    names,
+                    tuple(limb.type for limb in limbs),
+                    j,
+                    c,
+                    bk.base_points,
+                    bk.platform_points,
+                    tuple(limb.actuated for limb in limbs),
+                )
+            )
         return tuple(out)
 
     @property
@@ -198,6 +212,7 @@ class Configuration:
         Raises:
             InvalidInputError: the wrench is not six finite numbers.
             SingularConfigurationError: K is ill-conditioned or a limb is singular.
+
         """
         return analyze_limb_sets(self.limb_sets, wrench, self.mechanism.characteristic_length, max_condition)
 

@@ -50,7 +50,7 @@ class JointGroup:
 
 
 def joint_kind(model: pin.Model, joint_id: int) -> str | None:
-    """"R", "P" or None for a joint that is neither a 1-DOF revolute nor prismatic joint."""
+    """Return "R", "P" or None for a joint that is neither a 1-DOF revolute nor prismatic joint."""
     short = model.joints[joint_id].shortname()
     if short in REVOLUTE_KINDS:
         return "R"

@@ -22,6 +22,7 @@ class LimbBatch:
         closed: whether the limbs end in a spherical loop closure (else they carry
             the platform).
         revolute_groups: (offset, size) of each U or S joint among a limb's joints.
+
     """
 
     indices: tuple[int, ...]

@@ -44,7 +44,9 @@ def load_mechanism(path: str | Path, sidecar: str | Path | None = None, name: st
     return load_mechanism_from_string(text, source=str(path), sidecar=sidecar, name=name or path.stem)
 
 
-def load_mechanism_from_string(text: str, source: str = "<string>", sidecar: str | Path | None = None, name: str = "mechanism") -> Mechanism:
+def load_mechanism_from_string(
+    text: str, source: str = "<string>", sidecar: str | Path | None = None, name: str = "mechanism"
+) -> Mechanism:
     """Load URDF text (see :func:`load_mechanism`)."""
     robot = parse_urdf_xml(text, source)
     if sidecar is not None:
@@ -54,7 +56,9 @@ def load_mechanism_from_string(text: str, source: str = "<string>", sidecar: str
     elif has_extension(robot):
         extension = read_extension(robot, source)
     else:
-        raise ModelFormatError(f"{source}: no <loop_closure>/<limb>/<platform> elements and no sidecar .parastiff.toml; see docs/model-format.md")
+        raise ModelFormatError(
+            f"{source}: no <loop_closure>/<limb>/<platform> elements and no sidecar .parastiff.toml; see docs/model-format.md"
+        )
     try:
         model = pin.buildModelFromXML(text)
     except (RuntimeError, ValueError) as exc:
@@ -83,10 +87,14 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
         link1 = body(closure.link1, where + " <link1>")
         link2 = body(closure.link2, where + " <link2>")
         if link2.parentJoint != platform_joint:
-            raise ModelTopologyError(f"{source}: {where}: link2 {closure.link2!r} is not rigidly attached to the platform link {extension.platform.link!r}")
+            raise ModelTopologyError(
+                f"{source}: {where}: link2 {closure.link2!r} is not rigidly attached to the platform link {extension.platform.link!r}"
+            )
         placement1 = link1.placement * pin.SE3(np.eye(3), np.array(closure.point1))
         placement2 = link2.placement * pin.SE3(np.eye(3), np.array(closure.point2))
-        cm = pin.RigidConstraintModel(pin.ContactType.CONTACT_3D, model, link1.parentJoint, placement1, link2.parentJoint, placement2, pin.ReferenceFrame.LOCAL)
+        cm = pin.RigidConstraintModel(
+            pin.ContactType.CONTACT_3D, model, link1.parentJoint, placement1, link2.parentJoint, placement2, pin.ReferenceFrame.LOCAL
+        )
         cm.name = closure.name
         closure_order[closure.name] = len(constraint_models)
         constraint_models.append(cm)
@@ -102,13 +110,17 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
         limb, end_frame_spec = _limb(model, data, spec, extension, closure_order, platform_joint, free_flyers, source)
         for j in limb.joint_ids:
             if j in used_joints:
-                raise ModelTopologyError(f"{source}: joint {model.names[j]!r} is on the paths of both limbs {used_joints[j]} and {spec.name}")
+                raise ModelTopologyError(
+                    f"{source}: joint {model.names[j]!r} is on the paths of both limbs {used_joints[j]} and {spec.name}"
+                )
             used_joints[j] = spec.name
         limb = _with_end_frame(model, limb, end_frame_spec)
         limbs.append(limb)
     unused = set(closure_order) - {s.closure for s in extension.limbs}
     if unused:
-        raise ModelTopologyError(f"{source}: closures {', '.join(sorted(unused))} close no limb; every <loop_closure> needs a <limb closure=...>")
+        raise ModelTopologyError(
+            f"{source}: closures {', '.join(sorted(unused))} close no limb; every <loop_closure> needs a <limb closure=...>"
+        )
 
     carriers = [limb for limb in limbs if limb.carries_platform]
     if platform_joint in free_flyers:
@@ -120,7 +132,7 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
     else:
         raise ModelTopologyError(
             f"{source}: the platform link {extension.platform.link!r} must sit on a floating joint under the base, "
-            "or at the end of exactly one limb with carries_platform=\"true\""
+            'or at the end of exactly one limb with carries_platform="true"'
         )
     stray = set(range(1, model.njoints)) - set(used_joints) - set(free_flyers if layout == "floating" else [])
     if stray:
@@ -191,7 +203,9 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         if joint_kind(model, j) is None:
             short = model.joints[j].shortname()
             hint = " (URDF 'continuous' loads with two coordinates: use 'revolute' with wide limits)" if "Unbounded" in short else ""
-            raise ModelTopologyError(f"{source}: {where}: joint {model.names[j]!r} is a {short}; limbs take 1-DOF revolute and prismatic joints{hint}")
+            raise ModelTopologyError(
+                f"{source}: {where}: joint {model.names[j]!r} is a {short}; limbs take 1-DOF revolute and prismatic joints{hint}"
+            )
     if not path:
         raise ModelTopologyError(f"{source}: {where}: link {end_body.name!r} has no joints between it and the base")
     groups = group_joints([joint_axis(model, data, j) for j in path])
@@ -228,7 +242,9 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
 
 def _with_end_frame(model: pin.Model, limb: Limb, end: tuple[int, np.ndarray]) -> Limb:
     joint, local = end
-    frame = model.addFrame(pin.Frame(f"parastiff_{limb.name}_platform_joint", joint, pin.SE3(np.eye(3), np.asarray(local)), pin.FrameType.OP_FRAME), False)
+    frame = model.addFrame(
+        pin.Frame(f"parastiff_{limb.name}_platform_joint", joint, pin.SE3(np.eye(3), np.asarray(local)), pin.FrameType.OP_FRAME), False
+    )
     return _replace(limb, end_frame_id=frame)
 
 

@@ -80,7 +80,7 @@ class Mechanism:
 
     @property
     def layout(self) -> str:
-        """"floating" (platform on a floating joint) or "hanging" (carried by one limb)."""
+        """Either "floating" (platform on a floating joint) or "hanging" (carried by one limb)."""
         return "floating" if self.free_flyer_id is not None else "hanging"
 
     @property

@@ -97,14 +97,22 @@ def _limb(table: dict[str, Any], index: int, source: str) -> LimbSpec:
     if ("diameter" in table) == ("area" in table):
         raise ModelFormatError(f"{source}: {where}: give exactly one of 'diameter' [m] or 'area' [m^2]")
     try:
-        material = MaterialSpec(young=_float(table["young"], source, where, "young"), shear=_optional_float(table.get("shear"), source, where))
+        material = MaterialSpec(
+            young=_float(table["young"], source, where, "young"), shear=_optional_float(table.get("shear"), source, where)
+        )
         if "diameter" in table:
             section = SectionSpec.solid_circle(_float(table["diameter"], source, where, "diameter"))
         else:
             section = SectionSpec(area=_float(table["area"], source, where, "area"))
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
-    return LimbSpec(name=str(table["name"]), closure=None if closure is None else str(closure), carries_platform=carries, material=material, section=section)
+    return LimbSpec(
+        name=str(table["name"]),
+        closure=None if closure is None else str(closure),
+        carries_platform=carries,
+        material=material,
+        section=section,
+    )
 
 
 def _float(value: Any, source: str, where: str, key: str) -> float:

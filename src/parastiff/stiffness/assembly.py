@@ -36,6 +36,7 @@ class LimbSet:
         compliances: C_i, g x n x n (eq. 5).
         base_points, platform_points: A_i and B_i in the base frame, g x 3 [m].
         actuated: whether each limb holds an actuated joint.
+
     """
 
     indices: tuple[int, ...]
@@ -86,6 +87,7 @@ def analyze_limb_sets(
     Raises:
         SingularConfigurationError: when the scaled condition number of K exceeds
             ``max_condition``; K is never inverted silently at a singular pose.
+
     """
     w = finite_vector(wrench, 6, "wrench")
     k = stiffness_matrix(limb_sets)

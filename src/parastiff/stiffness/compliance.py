@@ -36,6 +36,7 @@ class RodElasticity:
         shear: shear modulus G [Pa], or None when unknown.
         second_moment: second moment of area I [m^4], or None.
         torsion_constant: torsion constant J [m^4], or None.
+
     """
 
     young: float
@@ -78,6 +79,7 @@ def limb_compliances(
         reference_point: P [m].
         rods: elastic data of each rod.
         names: limb names for error messages.
+
     """
     axis = platform_points - base_points
     length = np.sqrt((axis * axis).sum(axis=1))
@@ -128,7 +130,9 @@ def _torsion_and_bending(rod, name, length, e, torsion, transverse, bending, twi
             raise InvalidInputError(f"limb {name}: its wrench system bends the rod; give a diameter so that I is known")
         lever = cross(e, transverse.T).T  # the moment grows as t * (e x V) along the rod
         ei = rod.young * rod.second_moment
-        extra += (length * bending.T @ bending + 0.5 * length**2 * (bending.T @ lever + lever.T @ bending) + length**3 / 3.0 * lever.T @ lever) / ei
+        extra += (
+            length * bending.T @ bending + 0.5 * length**2 * (bending.T @ lever + lever.T @ bending) + length**3 / 3.0 * lever.T @ lever
+        ) / ei
     return extra
 
 

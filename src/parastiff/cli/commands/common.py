@@ -24,7 +24,9 @@ def add_pose_wrench_arguments(parser: argparse.ArgumentParser) -> None:
         help="x,y,z,roll,pitch,yaw [m, rad; pi/9 accepted], or name=value,... for a mechanism with fewer DOF "
         "(default: the model's home pose, Table 2 pose 1 for paper_6sps)",
     )
-    parser.add_argument("--wrench", default="0,0,-1,0,0,0", help="fx,fy,fz,mx,my,mz [N, N m] at the platform reference point (default: 0,0,-1,0,0,0)")
+    parser.add_argument(
+        "--wrench", default="0,0,-1,0,0,0", help="fx,fy,fz,mx,my,mz [N, N m] at the platform reference point (default: 0,0,-1,0,0,0)"
+    )
 
 
 def print_json(payload: dict[str, Any]) -> None:

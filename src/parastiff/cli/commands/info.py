@@ -24,9 +24,13 @@ def run(args: argparse.Namespace) -> int:
         print_json(info)
         return 0
     print(f"model: {info['name']} ({info['source']})")
-    print(f"layout: platform {'on a floating joint' if info['layout'] == 'floating' else 'carried by a limb'}; mobility: {info['mobility']} DOF")
+    print(
+        f"layout: platform {'on a floating joint' if info['layout'] == 'floating' else 'carried by a limb'}; mobility: {info['mobility']} DOF"
+    )
     pose = info["home_pose"]
-    print(f"home pose: x, y, z = {pose[0]:.6g}, {pose[1]:.6g}, {pose[2]:.6g} m; roll, pitch, yaw = {pose[3]:.6g}, {pose[4]:.6g}, {pose[5]:.6g} rad")
+    print(
+        f"home pose: x, y, z = {pose[0]:.6g}, {pose[1]:.6g}, {pose[2]:.6g} m; roll, pitch, yaw = {pose[3]:.6g}, {pose[4]:.6g}, {pose[5]:.6g} rad"
+    )
     for limb in info["limbs"]:
         joints = ", ".join(f"{j['name']}[{j['role']}{'*' if j['actuated'] else ''}]" for j in limb["joints"])
         stroke = "fixed length" if limb["stroke"] is None else f"stroke {limb['stroke'][0]:.4g}-{limb['stroke'][1]:.4g} m"
