@@ -88,7 +88,7 @@ def common_point(axes: tuple[JointAxis, ...]) -> tuple[NDArray[np.float64], floa
         projectors.append(p)
         a += p
         b += p @ axis.point
-    point = np.linalg.lstsq(a, b, rcond=None)[0]
+    point = np.asarray(np.linalg.lstsq(a, b, rcond=None)[0], dtype=np.float64)
     distance = max(float(np.linalg.norm(p @ (point - axis.point))) for p, axis in zip(projectors, axes, strict=True))
     return point, distance
 
