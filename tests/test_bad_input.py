@@ -126,3 +126,28 @@ def test_singular_pose_is_reported_with_condition_number(all_mechs):
     mech = all_mechs["stewart_3_3"]
     with pytest.raises(parastiff.SingularConfigurationError, match="condition number"):
         mech.at([0, 0, 0.43, 0, 0, math.pi / 2]).analyze([0, 0, -1, 0, 0, 0])
+
+
+def test_gimbal_lock_of_a_spherical_joint_is_detected(paper_mech):
+    # Three revolute joints x-y-z model the base S joint; with the middle one at
+    # 90 deg the first and third axes line up and the joint loses a rotation.
+    from parastiff.kinematics import Configuration
+
+    cfg = paper_mech.home()
+    q = cfg.q.copy()
+    model = paper_mech.model
+    q[model.joints[model.getJointId("leg1_s2")].idx_q] = math.pi / 2
+    locked = Configuration(paper_mech, q, cfg.pose)
+    with pytest.raises(parastiff.SingularConfigurationError, match=r"limb leg1: its S joint \(leg1_s1, leg1_s2, leg1_s3\) has lost rank"):
+        locked.analyze([0, 0, -1, 0, 0, 0])
+
+
+def test_failed_build_writes_nothing(tmp_path, monkeypatch):
+    from parastiff import build as build_module
+    from parastiff.builtin import BuiltinModel
+
+    broken = BuiltinModel("broken", "stewart_gough.urdf.xacro", "", {"limb_types": "UPS,UPS"})  # five limbs short
+    monkeypatch.setattr(build_module, "builtin_models", lambda: (broken,))
+    with pytest.raises(parastiff.BuildError, match="limb_types must list six limbs, got 2"):
+        build_module.build_models(None, tmp_path)
+    assert list(tmp_path.iterdir()) == []
