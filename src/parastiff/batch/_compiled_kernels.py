@@ -25,6 +25,7 @@ def _body(  # type: ignore[no-untyped-def]
     k_limb = np.empty(n_limb)
     y = np.empty(6)
     d = np.empty(6)
+    rdiag = np.empty(6)
     for q in range(start, stop):
         roll, pitch, yaw = poses[q, 3], poses[q, 4], poses[q, 5]
         cr, sr = np.cos(roll), np.sin(roll)
@@ -46,12 +47,13 @@ def _body(  # type: ignore[no-untyped-def]
             length = np.sqrt(ux * ux + uy * uy + uz * uz)
             if length < lo[i] or length > hi[i]:
                 state = UNREACHABLE
-            ux, uy, uz = ux / length, uy / length, uz / length
+            inv_length = 1.0 / length
+            ux, uy, uz = ux * inv_length, uy * inv_length, uz * inv_length
             line[i, 0], line[i, 1], line[i, 2] = ux, uy, uz
             line[i, 3] = (by * uz - bz * uy) * inv_l
             line[i, 4] = (bz * ux - bx * uz) * inv_l
             line[i, 5] = (bx * uy - by * ux) * inv_l
-            k = rigidity[i] / length
+            k = rigidity[i] * inv_length
             k_limb[i] = k
             for r in range(6):
                 kr = k * line[i, r]
@@ -74,11 +76,12 @@ def _body(  # type: ignore[no-untyped-def]
                     state = SINGULAR
                     break
                 chol[j, j] = np.sqrt(s)
+                rdiag[j] = 1.0 / chol[j, j]
                 for i in range(j + 1, 6):
                     t = a[i, j]
                     for k in range(j):
                         t -= chol[i, k] * chol[j, k]
-                    chol[i, j] = t / chol[j, j]
+                    chol[i, j] = t * rdiag[j]
         if state == OK:
             trace = a[0, 0] + a[1, 1] + a[2, 2] + a[3, 3] + a[4, 4] + a[5, 5]
             trace_inv = 0.0
@@ -87,7 +90,7 @@ def _body(  # type: ignore[no-untyped-def]
                     t = 1.0 if i == c else 0.0
                     for k in range(c, i):
                         t -= chol[i, k] * inv[k, c]
-                    inv[i, c] = t / chol[i, i]
+                    inv[i, c] = t * rdiag[i]
                     trace_inv += inv[i, c] * inv[i, c]
             bound = trace * trace_inv
             cond[q] = bound
@@ -108,12 +111,12 @@ def _body(  # type: ignore[no-untyped-def]
             t = w_scaled[i]
             for k in range(i):
                 t -= chol[i, k] * y[k]
-            y[i] = t / chol[i, i]
+            y[i] = t * rdiag[i]
         for i in range(5, -1, -1):
             t = y[i]
             for k in range(i + 1, 6):
                 t -= chol[k, i] * d[k]
-            d[i] = t / chol[i, i]
+            d[i] = t * rdiag[i]
         work = 0.0
         for i in range(6):
             work += w_scaled[i] * d[i]

@@ -108,7 +108,7 @@ def analyze_many(
     max_condition: float | None = None,
     backend: str = "auto",
     parallel: bool = True,
-    chunk_size: int = 1 << 20,
+    chunk_size: int = 1 << 22,
     progress: Callable[[int, int], Any] | None = None,
 ) -> BatchResult:
     """Stiffness, deflection and VWI of N platform poses under one wrench.
@@ -166,9 +166,9 @@ def analyze_many(
         completed_parts.append(chunk)
         if progress is not None:
             progress(min(start + chunk_size, n), n)
-    merged = {k: _read_only(np.concatenate(v)) for k, v in pieces.items()}
+    merged = {k: _read_only(v[0] if len(v) == 1 else np.concatenate(v)) for k, v in pieces.items()}
     return BatchResult(
-        poses=_read_only(np.concatenate(completed_parts)),
+        poses=_read_only(completed_parts[0] if len(completed_parts) == 1 else np.concatenate(completed_parts)),
         wrench=_read_only(w),
         status=merged["status"],
         vwi=merged["vwi"],

@@ -1,0 +1,134 @@
+"""Benchmark of the batched analysis (not a test): poses/s, a 201 x 201 map, the per-pose ratio, sweep memory.
+
+Run: .venv/bin/python benchmarks/bench_batch.py [--repeat 7] [--full-sweep]
+
+Medians over ``--repeat`` runs after a warm-up (numba compiled and cached). The
+machine may be shared: every number is printed with its spread (min..max).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+import tracemalloc
+
+import numpy as np
+
+import parastiff
+from parastiff.batch import BatchGeometry, analyze_many
+from parastiff.workspace import WorkspaceGrid, vwi_map
+from parastiff.workspace.sweep import SWEEP_CHUNK, chunk_stats, sweep_designs
+
+FLOPS_PER_POSE = 800
+"""Floating-point operations of one 6-limb pose in the fused kernel, counted by hand
+(closure ~90, K assembly 6 x 48, Cholesky ~90, L^-1 and traces ~100, two solves 72,
+VWI and outputs ~20; plus 6 sin/cos, ~12 sqrt and ~45 divisions, counted as one each)."""
+
+
+def timed(fn, repeat):
+    fn()  # warm-up
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times), min(times), max(times)
+
+
+def random_poses(mech, n, seed=0):
+    rng = np.random.default_rng(seed)
+    return mech.home_pose.as_vector() + rng.uniform(-1, 1, (n, 6)) * [0.05, 0.05, 0.05, 0.2, 0.2, 0.2]
+
+
+def cpu_mhz():
+    try:
+        with open("/proc/cpuinfo") as f:
+            return max(float(line.split(":")[1]) for line in f if line.startswith("cpu MHz"))
+    except OSError:
+        return float("nan")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--n", type=int, default=4_000_000)
+    parser.add_argument("--full-sweep", action="store_true", help="also run a 10^8-pose sweep and report its peak memory")
+    args = parser.parse_args()
+    mech = parastiff.load("paper_6sps")
+    geometry = BatchGeometry.from_mechanism(mech)
+    w = [0.0, 0.0, -1.0, 0.0, 0.0, 0.0]
+    print(f"cores: {os.cpu_count()}, numba threads: {__import__('numba').get_num_threads()}, cpu MHz: {cpu_mhz():.0f}")
+
+    poses = random_poses(mech, args.n)
+    med, lo, hi = timed(lambda: analyze_many(geometry, poses, w, backend="numba"), args.repeat)
+    rate = args.n / med
+    print(
+        f"analyze_many numba, {args.n} poses (closure, K, Cholesky solve, VWI, deflection): median {med:.3f} s = {rate / 1e6:.2f} M poses/s (runs {lo:.3f}..{hi:.3f} s)"
+    )
+    small = poses[:200_000]
+    med_np, lo_np, hi_np = timed(lambda: analyze_many(geometry, small, w, backend="numpy"), max(3, args.repeat // 2))
+    print(
+        f"analyze_many numpy, {len(small)} poses: median {med_np:.3f} s = {len(small) / med_np / 1e6:.3f} M poses/s (runs {lo_np:.3f}..{hi_np:.3f} s)"
+    )
+    med_k, _, _ = timed(lambda: analyze_many(geometry, poses[:1_000_000], w, backend="numba", stiffness=True), args.repeat)
+    print(
+        f"analyze_many numba with K returned (288 B/pose more output), 1e6 poses: median {med_k:.3f} s = {1e6 / med_k / 1e6:.2f} M poses/s"
+    )
+
+    grid_poses = WorkspaceGrid.product({"x": np.linspace(-0.3, 0.3, 201), "y": np.linspace(-0.3, 0.3, 201)}, [0, 0, 0.43, 0, 0, 0]).poses()
+    med_m, lo_m, hi_m = timed(lambda: analyze_many(geometry, grid_poses, w), args.repeat)
+    med_full, _, _ = timed(lambda: vwi_map(mech, "xy", (-0.3, 0.3, -0.3, 0.3), 201, w, fixed=[0, 0, 0.43, 0, 0, 0]), args.repeat)
+    print(
+        f"201 x 201 map: kernel median {1e3 * med_m:.2f} ms (runs {1e3 * lo_m:.2f}..{1e3 * hi_m:.2f}); vwi_map with grid and reshaping {1e3 * med_full:.2f} ms"
+    )
+
+    loop_poses = random_poses(mech, 200, seed=1)
+
+    def loop():
+        for p in loop_poses:
+            try:
+                mech.at(p).analyze(w)
+            except parastiff.ParastiffError:
+                pass
+
+    med_l, _, _ = timed(loop, 3)
+    per_pose = med_l / len(loop_poses)
+    print(
+        f"per-pose loop over mech.at(pose).analyze(w): median {1e3 * per_pose:.3f} ms/pose = {1 / per_pose:.0f} poses/s; batched/loop ratio {rate * per_pose:.0f}x"
+    )
+
+    peak_flops = 2 * (os.cpu_count() or 1) * 2 * 8 * cpu_mhz() * 1e6  # 2 FMA units x 8 doubles x 2 flops per cycle per core
+    print(
+        f"arithmetic: ~{FLOPS_PER_POSE} flops/pose -> {rate * FLOPS_PER_POSE / 1e9:.1f} GFLOP/s; AVX-512 FMA peak ~{peak_flops / 1e9:.0f} GFLOP/s "
+        f"({100 * rate * FLOPS_PER_POSE / peak_flops:.1f} % of it); scalar-FMA peak ~{peak_flops / 8 / 1e9:.0f} GFLOP/s"
+    )
+
+    grid = WorkspaceGrid.product(
+        {"x": np.linspace(-0.1, 0.1, 1000), "y": np.linspace(-0.1, 0.1, 1000), "yaw": np.linspace(-0.3, 0.3, 100)},
+        mech.home_pose.as_vector(),
+    )
+    chunk_stats(geometry, grid, 0, SWEEP_CHUNK, np.array(w), parallel=False)
+    tracemalloc.start()
+    chunk_stats(geometry, grid, 0, SWEEP_CHUNK, np.array(w), parallel=False)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    print(
+        f"sweep task of {SWEEP_CHUNK} poses: peak traced allocation {peak / 2**20:.0f} MiB ({peak / SWEEP_CHUNK:.0f} B/pose); "
+        f"a worker holds threads x this, independent of the grid size ({grid.size:.0e} poses here)"
+    )
+    if args.full_sweep:
+        import resource
+
+        t = time.perf_counter()
+        (r,) = sweep_designs([{}], grid, w, geometries=[geometry])
+        dt = time.perf_counter() - t
+        rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        print(
+            f"10^8-pose sweep here: {dt:.1f} s = {grid.size / dt / 1e6:.2f} M poses/s, peak RSS of the process {rss:.0f} MiB; worst VWI {r.worst_vwi:.4g} 1/J"
+        )
+
+
+if __name__ == "__main__":
+    main()
