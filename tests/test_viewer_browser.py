@@ -32,7 +32,7 @@ POSE = [0.0, 0.0, 0.43, math.pi / 9, math.pi / 9, 0.0]
 WRENCH = [1.0, 1.0, -1.0, 1.0, 1.0, 1.0]
 WINDOW = (1000, 750)  # [px]
 MARGIN = 100  # 8-bit channel margin of a pixel class (see the module docstring)
-PRESENT = 1500  # [px] a colour is "present": a limb seen at this size covers several thousand
+PRESENT = 2500  # [px] a colour is "present": the limbs and arrows of one sign cover 4000-10000 here
 ABSENT = 400  # [px] a colour is "absent": the axes lines alone stay below this
 CHROMIUM_TIMEOUT = 90.0  # [s] one screenshot takes ~3 s here; the machine is shared
 
@@ -73,10 +73,13 @@ def processes_mentioning(marker: str) -> list[int]:
     return pids
 
 
-def screenshot(chromium: str, url: str, out: Path, profile: Path) -> None:
-    """Load ``url`` in headless Chromium (fresh profile) and save a PNG; kill its process group on timeout."""
+def screenshot(chromium: str, url: str, out: Path, profile: Path) -> str:
+    """Load ``url`` in headless Chromium (fresh profile), save a PNG, return the browser's log (console included).
+
+    Its process group is killed on timeout.
+    """
     proc = subprocess.Popen(
-        [chromium, *CHROMIUM_FLAGS, f"--user-data-dir={profile}", f"--screenshot={out}", url],
+        [chromium, *CHROMIUM_FLAGS, "--enable-logging=stderr", "--v=0", f"--user-data-dir={profile}", f"--screenshot={out}", url],
         stdout=subprocess.DEVNULL,
         stderr=subprocess.PIPE,
         start_new_session=True,
@@ -96,6 +99,7 @@ def screenshot(chromium: str, url: str, out: Path, profile: Path) -> None:
     while processes_mentioning(str(profile)) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert processes_mentioning(str(profile)) == [], "chromium left processes running"
+    return err.decode("utf-8", "replace")
 
 
 def pixel_counts(png: Path) -> dict[str, int]:
@@ -169,3 +173,23 @@ def _is_zombie(pid: int) -> bool:
         return Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0] == "Z"
     except OSError:
         return True
+
+
+def test_sweep_animation_in_chromium(chromium, paper_mech, tmp_path):
+    """A two-frame sweep ends on the second pose: its last frame matches that pose's own page."""
+    from parastiff.viewer import build_sweep, write_static_html, write_static_sweep
+
+    start, end = [0.0, 0.0, 0.43, 0.0, 0.0, 0.0], POSE
+    sweep = build_sweep(paper_mech, [start, end], WRENCH, fps=10.0)  # 0.1 s long: over well within the 5 s budget
+    assert sweep.scenes[1].force_scale == pytest.approx(sweep.scenes[1].limb_arrows["leg2"].length / abs(sweep.scenes[1].limb_forces["leg2"]))
+    write_static_sweep(tmp_path / "sweep.html", sweep)
+    cfg = paper_mech.at(end)
+    write_static_html(tmp_path / "end.html", cfg, cfg.analyze(WRENCH))  # same scales: the end pose has the path's largest force
+    log = screenshot(chromium, (tmp_path / "sweep.html").as_uri(), tmp_path / "sweep.png", tmp_path / "profile-sweep")
+    screenshot(chromium, (tmp_path / "end.html").as_uri(), tmp_path / "end.png", tmp_path / "profile-end")
+    assert "PropertyBinding" not in log  # every track (placements and material colours) found its object
+    animated, direct = pixel_counts(tmp_path / "sweep.png"), pixel_counts(tmp_path / "end.png")
+    print(f"sweep end: {animated}; end pose page: {direct}")
+    for key in ("tension", "compression"):
+        # same scene drawn by the same renderer; 3 % allows for the legend text (longer on the sweep page)
+        assert animated[key] == pytest.approx(direct[key], rel=0.03), (animated, direct)

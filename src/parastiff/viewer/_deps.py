@@ -14,6 +14,7 @@ def import_meshcat() -> ModuleType:
     try:
         import meshcat
         import meshcat.animation
+        import meshcat.commands
         import meshcat.geometry
     except ImportError as exc:
         message = f"the viewer needs meshcat, which is not importable here ({exc}); install it with: {INSTALL_HINT}"

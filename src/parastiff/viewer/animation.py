@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InvalidInputError
-from .scene import Scales, Scene, SceneOptions, build_scene, scales
+from .scene import ROOT, Scales, Scene, SceneOptions, build_scene, scales
 from .send import send_scene
 from .visuals import VisualModel
 
@@ -133,7 +133,32 @@ def send_sweep(vis: Any, sweep: Sweep, play: bool = True, repetitions: int = 1) 
     animation = meshcat.animation.Animation(default_framerate=sweep.fps)
     for path, props in animation_tracks(sweep).items():
         for k in range(len(sweep.scenes)):
-            frame = animation.at_frame(vis, k)[path]
+            frame = animation.at_frame(vis, k)
             for prop, values in props.items():
-                frame.set_property(prop, JS_TYPES[prop], values[k])
-    vis.set_animation(animation, play=play, repetitions=repetitions)
+                # Meshcat keeps the mesh (and its material) in a child node "<object>" of the
+                # path, whose own transform is the placement.
+                target = f"{path}/<object>" if prop.startswith("material.") else path
+                frame[target].set_property(prop, JS_TYPES[prop], values[k])
+    command = meshcat.commands.SetAnimation(animation, play=play, repetitions=repetitions)
+    vis.window.send(_StoredAfterObjects(command))
+
+
+ANIMATION_NODE = f"{ROOT}/animation"
+"""Where the server keeps the animation: a node created after every object of the scene."""
+
+
+class _StoredAfterObjects:
+    """A set_animation command kept by the server at :data:`ANIMATION_NODE` instead of the root.
+
+    The server replays its scene tree depth first (to a browser that connects later,
+    and into ``static_html()``); an animation kept at the root would come before the
+    objects it animates, and the tracks on their materials would bind to nothing.
+    """
+
+    def __init__(self, command: Any) -> None:
+        self.command = command
+
+    def lower(self) -> dict[str, Any]:
+        data: dict[str, Any] = self.command.lower()
+        data["path"] = ANIMATION_NODE
+        return data
