@@ -1,0 +1,195 @@
+"""``parastiff view`` and the Meshcat server's lifecycle, with a real server.
+
+Every server started here must be gone when its command or session ends: normal
+end, an error, Ctrl-C (SIGINT) and SIGTERM. A busy web port moves the server to
+the next free one.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+from parastiff.cli.main import main
+
+from .conftest import require_module
+
+POSE = "0,0,0.43,pi/9,pi/9,0"
+WRENCH = "1,1,-1,1,1,1"
+STOP_TIMEOUT = 15.0  # [s] SIGTERM grace (5 s) plus a loaded machine
+PID_LINE = re.compile(r"Meshcat server pid (\d+)")
+
+
+@pytest.fixture(autouse=True)
+def meshcat():
+    return require_module("meshcat", "pip install parastiff[viewer]")
+
+
+def gone(pid: int, timeout: float = STOP_TIMEOUT) -> bool:
+    """Whether process ``pid`` has exited (or is a zombie awaiting its parent) within ``timeout`` s."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        try:
+            state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+        except OSError:
+            return True
+        if state == "Z":
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def test_static_html(tmp_path, capsys):
+    out = tmp_path / "paper.html"
+    assert main(["view", "paper_6sps", "--pose", POSE, "--wrench", WRENCH, "--static", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "mm/N" in printed and f"wrote {out}" in printed
+    page = out.read_text(encoding="utf-8")
+    assert page.lstrip().lower().startswith("<!doctype html") or "<html" in page[:500].lower()
+    assert "parastiff-legend" in page and "red = tension" in page
+    assert list(tmp_path.iterdir()) == [out]  # no temporary file left by the atomic write
+
+
+def test_live_page_for_a_while_then_stopped(capsys):
+    assert main(["view", "--pose", POSE, "--wrench", WRENCH, "--duration", "0.5"]) == 0
+    printed = capsys.readouterr().out
+    assert re.search(r"open http://127\.0\.0\.1:\d+/static/", printed)
+    pid = int(PID_LINE.search(printed).group(1))
+    assert gone(pid)
+
+
+def test_sweep_static(tmp_path, capsys):
+    out = tmp_path / "sweep.html"
+    assert main(["view", "--pose", "0,0,0.42,0,0,0", "--sweep", POSE, "--frames", "4", "--wrench", WRENCH, "--static", str(out)]) == 0
+    assert "sweep of 4 poses" in capsys.readouterr().out and out.stat().st_size > 100_000
+    poses = tmp_path / "poses.txt"
+    poses.write_text("# x y z roll pitch yaw\n0,0,0.42,0,0,0\n0,0,0.44,0,0,0  # up\n0,0,0.44,0.1,0,0\n", encoding="utf-8")
+    assert main(["view", "--sweep", str(poses), "--static", str(out)]) == 0
+    assert "sweep of 3 poses" in capsys.readouterr().out
+
+
+def test_sweep_poses_by_name():
+    from parastiff.cli.commands.view import sweep_poses
+
+    poses = sweep_poses({"roll": 0.0, "pitch": 0.0}, "roll=0.2,pitch=-0.1", 3)
+    assert poses == [{"roll": 0.0, "pitch": 0.0}, {"roll": 0.1, "pitch": -0.05}, {"roll": 0.2, "pitch": -0.1}]
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["view", "--pose", "0,0,5,0,0,0", "--duration", "0"], "stroke"),  # unreachable pose: before any server starts
+        (["view", "--sweep", "roll=0.1", "--duration", "0"], "same form as --pose"),
+        (["view", "--sweep", POSE, "--frames", "1", "--duration", "0"], "--frames"),
+        (["view", "--force-scale", "-1", "--duration", "0"], "force_scale"),
+        (["view", "--duration", "-2"], "--duration"),
+    ],
+)
+def test_bad_input_is_one_line(argv, message, capsys):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("parastiff: error:") and message in err and err.count("\n") == 1
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_interrupt_stops_the_server(sig):
+    code = "import sys; from parastiff.cli.main import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "view", "--pose", POSE, "--wrench", WRENCH],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    try:
+        pid = None
+        deadline = time.monotonic() + 120.0
+        while pid is None and time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            if not line:
+                break
+            match = PID_LINE.search(line)
+            pid = int(match.group(1)) if match else None
+        assert pid is not None, proc.stderr.read() if proc.poll() is not None else "no server pid printed"
+        os.kill(proc.pid, sig)
+        status = proc.wait(timeout=STOP_TIMEOUT)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        proc.stdout.close()
+    assert status == 130
+    assert "interrupted" in proc.stderr.read()
+    assert gone(pid)
+
+
+def test_session_stopped_on_error():
+    from parastiff.viewer import ViewerSession
+
+    with pytest.raises(RuntimeError, match="boom"):
+        with ViewerSession() as session:
+            pid = session.process.pid
+            raise RuntimeError("boom")
+    assert gone(pid)
+    session.close()  # idempotent
+
+
+def test_busy_port_moves_to_a_free_one():
+    from parastiff.viewer import ViewerSession
+
+    blocker = socket.socket()
+    port = 7000
+    while True:  # the first port the server would try that is free now: hold it
+        try:
+            blocker.bind(("127.0.0.1", port))
+            break
+        except OSError:
+            port += 1
+    blocker.listen(1)
+    try:
+        with ViewerSession() as session:
+            served = int(re.search(r":(\d+)/", session.url).group(1))
+            assert served != port
+            with urllib.request.urlopen(session.url, timeout=30) as reply:
+                assert reply.status == 200 and b"meshcat" in reply.read().lower()
+            pid = session.process.pid
+    finally:
+        blocker.close()
+    assert gone(pid)
+
+
+def test_show_reuses_the_default_viewer(paper_mech):
+    from parastiff.viewer import close_default_session, default_session, show
+
+    cfg = paper_mech.at([0.0, 0.0, 0.43, math.pi / 9, math.pi / 9, 0.0])
+    try:
+        first = show(cfg, cfg.analyze([1, 1, -1, 1, 1, 1]))
+        session = default_session()
+        second = show(cfg, cfg.analyze([0, 0, -10, 0, 0, 0]))
+        assert default_session() is session and session.running
+        assert first.paths() != second.paths() or first.limb_forces != second.limb_forces
+        pid = session.process.pid
+    finally:
+        close_default_session()
+    assert gone(pid)
+
+
+def test_missing_meshcat_gives_the_install_hint():
+    code = (
+        "import sys; sys.modules['meshcat'] = None\n"
+        "from parastiff.errors import OptionalDependencyError\n"
+        "from parastiff.viewer import ViewerSession\n"
+        "try:\n    ViewerSession()\nexcept OptionalDependencyError as exc:\n    print(exc)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert "pip install parastiff[viewer]" in out.stdout, out.stderr
