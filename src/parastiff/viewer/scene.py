@@ -227,9 +227,9 @@ def build_scene(
 
     placements = visuals.placements(cfg)
     for part in visuals.parts:
-        limb = part.owner if part.owner in forces else None
-        color = colors[limb] if limb is not None else part.color[:3]
-        objects.append(SceneObject(f"{ROOT}/model/{part.name}", part.shape, color, part.color[3], placements[part.name], "model", limb))  # type: ignore[arg-type]
+        owner = part.owner if part.owner in forces else None
+        color = colors[owner] if owner is not None else part.color[:3]
+        objects.append(SceneObject(f"{ROOT}/model/{part.name}", part.shape, color, part.color[3], placements[part.name], "model", owner))  # type: ignore[arg-type]
 
     force_style, moment_style = arrow_styles(cfg)
     limb_arrows: dict[str, Arrow] = {}
