@@ -111,3 +111,16 @@ def test_forward_kinematics_inverts_the_inverse(all_mechs, name):
 def test_rendered_models_are_deterministic():
     model = builtin_models()[0]
     assert render_builtin(model) == render_builtin(model)
+
+
+def test_atomic_write_gives_the_usual_file_mode(tmp_path):
+    import os
+
+    from parastiff.build import write_atomically
+
+    target = tmp_path / "out.txt"
+    write_atomically(target, "whole")
+    mask = os.umask(0)
+    os.umask(mask)
+    assert target.read_text() == "whole"
+    assert target.stat().st_mode & 0o777 == 0o666 & ~mask
