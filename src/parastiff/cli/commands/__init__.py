@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import analyze, build, info, map, models, sweep, view
+from . import analyze, build, info, map, models, sweep, validate, view
 
 
 def version() -> str:
@@ -12,4 +12,4 @@ def version() -> str:
     return __version__
 
 
-MODULES = [analyze, info, build, models, map, sweep, view]
+MODULES = [analyze, info, build, models, map, sweep, view, validate]

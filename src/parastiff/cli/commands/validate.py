@@ -1,0 +1,101 @@
+"""``parastiff validate``: the analytic model against an independent FE model (OpenSeesPy)."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ... import load
+from ...builtin import DEFAULT_MODEL
+from ...errors import InvalidInputError
+from ..parsing import parse_pose, parse_vector
+from .common import add_model_argument, add_pose_wrench_arguments, print_json
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    """Register the subcommand."""
+    p = sub.add_parser(
+        "validate",
+        help="compare deflection and limb forces with a finite-element model (needs parastiff[fe])",
+        description="Analytic model against an OpenSees FE model at one pose, or at the paper's five Table 2 cases (--paper).",
+    )
+    add_model_argument(p)
+    add_pose_wrench_arguments(p)
+    p.add_argument("--paper", action="store_true", help="the five poses and loads of the paper's Table 2 on paper_6sps, beside its Table 3")
+    p.add_argument("--element", choices=("beam", "truss"), default="beam", help="limb elements (default beam)")
+    p.add_argument("--elements-per-limb", type=int, default=1, help="beam elements along each limb (default 1)")
+    p.add_argument("--platform", choices=("rigid", "shell", "frame"), default="rigid", help="platform model (default rigid)")
+    p.add_argument("--thickness", type=float, default=0.03, help="shell plate thickness [m] (default 0.03)")
+    p.add_argument("--frame-diameter", type=float, default=0.05, help="frame beam diameter [m] (default 0.05)")
+    p.add_argument("--joint-stiffness", type=float, default=None, help="translational stiffness of every joint [N/m] (default: ideal)")
+    p.add_argument("--effects", action="store_true", help="with --paper: also the effect of each non-ideal FE option, one at a time")
+    p.add_argument("--tolerance", type=float, default=None, help="exit with status 1 when a relative error exceeds this fraction")
+    p.add_argument("--json", action="store_true", help="print one JSON object (SI units, errors as fractions)")
+    p.add_argument("--unit", choices=("m", "mm"), default=None, help="display unit of length (default mm with --paper, else m)")
+    p.set_defaults(handler=run)
+
+
+def _options(args: argparse.Namespace) -> Any:
+    from ...fe import FEOptions, FramePlatform, RigidPlatform, ShellPlatform
+
+    platform = {"rigid": RigidPlatform, "shell": lambda: ShellPlatform(args.thickness), "frame": lambda: FramePlatform(args.frame_diameter)}
+    return FEOptions(args.element, args.elements_per_limb, platform[args.platform](), args.joint_stiffness)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the subcommand."""
+    from ...fe import compare
+    from ...fe.engine import opensees
+    from ...fe.paper import PAPER_MODEL, effect_sizes, paper_comparisons, paper_table3
+    from ...fe.report import comparison_table, effects_table
+
+    opensees()  # fail early, with the install hint, when OpenSeesPy is not usable
+    options = _options(args)
+    if args.paper:
+        if args.model not in (PAPER_MODEL, DEFAULT_MODEL):
+            raise InvalidInputError(f"--paper runs on {PAPER_MODEL}; drop the model argument {args.model!r} or drop --paper")
+        if args.pose is not None:
+            raise InvalidInputError("--paper uses the paper's Table 2 poses and loads; drop --pose/--wrench or drop --paper")
+        checks = paper_comparisons(options)
+        model_name = PAPER_MODEL
+    else:
+        if args.effects:
+            raise InvalidInputError("--effects needs --paper")
+        mech = load(args.model, sidecar=args.sidecar)
+        cfg = mech.at(mech.home_pose if args.pose is None else parse_pose(args.pose))
+        checks = [compare(cfg, parse_vector(args.wrench, 6, "--wrench"), options, label="pose")]
+        model_name = mech.name
+    effects = effect_sizes() if args.effects else None
+
+    if args.json:
+        payload: dict[str, Any] = {
+            "model": model_name,
+            "fe_model": options.describe(),
+            "units": "SI: m, N, N m, rad; errors as fractions",
+            "cases": [c.as_dict() for c in checks],
+            "max_relative_error": max(c.max_error for c in checks),
+        }
+        if args.paper:
+            payload["paper_table3"] = [
+                {
+                    "pose": r.number,
+                    "theory": r.theory.tolist(),
+                    "fea": r.fea.tolist(),
+                    "relative_error": [None if e != e else float(e) for e in r.relative_error],
+                }
+                for r in paper_table3()
+            ]
+        if effects is not None:
+            payload["effects"] = {name: [c.as_dict() for c in cs] for name, cs in effects.items()}
+        print_json(payload)
+    else:
+        unit = args.unit or ("mm" if args.paper else "m")
+        print(f"model: {model_name}")
+        print(comparison_table(checks, unit=unit, paper=paper_table3() if args.paper else None))
+        if effects is not None:
+            print()
+            print("beyond the ideal model, one option at a time:")
+            print(effects_table(effects))
+    if args.tolerance is not None and max(c.max_error for c in checks) > args.tolerance:
+        return 1
+    return 0
