@@ -154,7 +154,7 @@ def comparison_of(label: str, analytic: StiffnessResult, fe: FEResult) -> Compar
         analytic_deflection=read_only(analytic.deflection),
         fe_deflection=fe.deflection,
         limb_names=names,
-        analytic_forces=read_only([limb.force for limb in analytic.limbs]),
+        analytic_forces=read_only(np.array([limb.force for limb in analytic.limbs])),
         fe_forces=fe.limb_forces,
         options=fe.options,
         length_scale=analytic.characteristic_length,

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -17,7 +17,7 @@ def _units(unit: str) -> tuple[np.ndarray, str]:
     return np.array([f, f, f, 1.0, 1.0, 1.0]), unit
 
 
-def _row(label: str, values: Sequence[float], width: int = 13) -> str:
+def _row(label: str, values: Sequence[float] | np.ndarray, width: int = 13) -> str:
     return f"  {label:<22}" + "".join(f"{v:>{width}.5g}" for v in values)
 
 
@@ -61,7 +61,7 @@ def comparison_table(checks: Sequence[Comparison], unit: str = "m", paper: Seque
     return "\n".join(lines)
 
 
-def effects_table(effects: dict[str, Sequence[Comparison]]) -> str:
+def effects_table(effects: Mapping[str, Sequence[Comparison]]) -> str:
     """Per variant and pose: the range (min-max over components) of the relative change of D [%]."""
     names = list(effects)
     labels = [c.label for c in next(iter(effects.values()))] if effects else []

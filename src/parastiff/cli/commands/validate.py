@@ -38,8 +38,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-ar
 def _options(args: argparse.Namespace) -> Any:
     from ...fe import FEOptions, FramePlatform, RigidPlatform, ShellPlatform
 
-    platform = {"rigid": RigidPlatform, "shell": lambda: ShellPlatform(args.thickness), "frame": lambda: FramePlatform(args.frame_diameter)}
-    return FEOptions(args.element, args.elements_per_limb, platform[args.platform](), args.joint_stiffness)
+    platform: RigidPlatform | ShellPlatform | FramePlatform
+    if args.platform == "shell":
+        platform = ShellPlatform(args.thickness)
+    elif args.platform == "frame":
+        platform = FramePlatform(args.frame_diameter)
+    else:
+        platform = RigidPlatform()
+    return FEOptions(args.element, args.elements_per_limb, platform, args.joint_stiffness)
 
 
 def run(args: argparse.Namespace) -> int:
