@@ -11,7 +11,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import SingularConfigurationError
-from ..screws import move_twist_reference, normalise_line_wrenches, spherical_joint_twists, split_wrench_batch, twist_rank
+from ..screws import normalise_line_wrenches, spherical_joint_twists, split_wrench_batch, twist_rank
 from ..spatial import Pose, cross
 from ..stiffness import LimbSet, StiffnessResult, analyze_limb_sets, limb_compliances, stiffness_matrix
 from ..stiffness.assembly import MAX_CONDITION
@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 Matrix = NDArray[np.float64]
 
 GIMBAL_LOCK_TOLERANCE = 1e-6
-"""Smallest |w1 x w2| (U joint) or |det(w1, w2, w3)| (S joint) of unit axes accepted."""
+"""Smallest |det(w1, w2, w3)| of the unit axes of an S joint accepted."""
 
 
 @dataclass(frozen=True)
@@ -99,15 +99,13 @@ class Configuration:
         model, data = mechanism.model, mechanism.data
         pin.computeJointJacobians(model, data, self.q)
         pin.updateFramePlacements(model, data)
-        self.reference_point = data.oMf[mechanism.platform_frame_id].translation.copy()
-        frames = [limb.end_frame_id for limb in mechanism.limbs]
-        self._platform_points = np.array([data.oMf[f].translation for f in frames])
-        full = [pin.getFrameJacobian(model, data, f, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED) for f in frames]
-        self._batch_jacobians = []
-        for batch in mechanism.limb_batches:
-            idx = list(batch.indices)
-            jac = np.stack([full[i][:, cols] for i, cols in zip(idx, batch.velocity_columns, strict=True)])
-            self._batch_jacobians.append(move_twist_reference(jac, self._platform_points[idx], self.reference_point))
+        p = data.oMf[mechanism.platform_frame_id].translation.copy()
+        self.reference_point = p
+        self._platform_points = np.array([data.oMf[limb.end_frame_id].translation for limb in mechanism.limbs])
+        # data.J holds every joint's twist about the world origin, (v_O; w); about P: v_P = v_O + w x P.
+        joint_twists = data.J.copy()
+        joint_twists[:3] += cross(joint_twists[3:].T, p).T
+        self._batch_jacobians = [joint_twists[:, batch.velocity_columns].transpose(1, 0, 2) for batch in mechanism.limb_batches]
 
     def frame_placement(self, frame: str) -> pin.SE3:
         """Placement of a Pinocchio frame (a URDF link or joint name) in the base frame."""
@@ -235,14 +233,16 @@ class Configuration:
 
 
 def _check_gimbal_lock(batch: LimbBatch, jacobians: Matrix, names: list[str], limbs: list[Limb]) -> None:
-    """Raise when a U or S joint made of revolute joints has lost rank (gimbal lock)."""
+    """Raise when an S joint made of three revolute joints has lost rank (gimbal lock).
+
+    The two axes of a U joint keep the angle the model gives them (checked at
+    load), so only S joints need a look at every pose.
+    """
     for number, (offset, size) in enumerate(batch.revolute_groups):
-        w = jacobians[:, 3:, offset : offset + size]  # g x 3 x size: unit axes
-        if size == 2:
-            c = cross(w[:, :, 0], w[:, :, 1])
-            measure = np.sqrt((c * c).sum(axis=1))
-        else:
-            measure = np.abs(np.linalg.det(w))
+        if size != 3:
+            continue
+        w = jacobians[:, 3:, offset : offset + size]  # g x 3 x 3: unit axes
+        measure = np.abs(np.linalg.det(w))
         locked = np.flatnonzero(measure < GIMBAL_LOCK_TOLERANCE)
         if locked.size:
             g = int(locked[0])

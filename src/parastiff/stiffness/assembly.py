@@ -63,14 +63,22 @@ def stiffness_matrix(limb_sets: Sequence[LimbSet]) -> Matrix:
     return 0.5 * (k + k.T)
 
 
+def _rotation_scaling(characteristic_length: float) -> NDArray[np.float64]:
+    return np.array([1.0, 1.0, 1.0, 1.0 / characteristic_length, 1.0 / characteristic_length, 1.0 / characteristic_length])
+
+
 def scaled_condition_number(k: Matrix, characteristic_length: float) -> float:
     """Condition number of S K S, S = diag(1, 1, 1, 1/l, 1/l, 1/l).
 
     K mixes N/m, N and N m/rad; scaling rotations by a characteristic length l of
     the mechanism [m] makes the number independent of the unit of length.
     """
-    s = np.array([1.0, 1.0, 1.0, 1.0 / characteristic_length, 1.0 / characteristic_length, 1.0 / characteristic_length])
-    eigenvalues = np.linalg.eigvalsh(k * np.outer(s, s))  # K is symmetric: cond = max |lambda| / min |lambda|
+    s = _rotation_scaling(characteristic_length)
+    return _condition(np.linalg.eigvalsh(k * np.outer(s, s)))
+
+
+def _condition(eigenvalues: NDArray[np.float64]) -> float:
+    """Ratio max |lambda| / min |lambda| of a symmetric matrix's eigenvalues (inf when singular)."""
     magnitudes = np.abs(eigenvalues)
     smallest = float(magnitudes.min())
     return float(magnitudes.max()) / smallest if smallest > 0 else float("inf")
@@ -91,13 +99,17 @@ def analyze_limb_sets(
     """
     w = finite_vector(wrench, 6, "wrench")
     k = stiffness_matrix(limb_sets)
-    condition = scaled_condition_number(k, characteristic_length)
+    # One eigendecomposition of the scaled K = S K S gives both the condition
+    # number and the solve: D = S V diag(1/lambda) V^T S W.
+    scale = _rotation_scaling(characteristic_length)
+    eigenvalues, vectors = np.linalg.eigh(k * np.outer(scale, scale))
+    condition = _condition(eigenvalues)
     if not condition < max_condition:
         raise SingularConfigurationError(
             f"stiffness matrix is ill-conditioned (scaled condition number {condition:.3g} > {max_condition:.0e}): "
             "the pose is singular or too close to it"
         )
-    d = np.linalg.solve(k, w)
+    d = scale * (vectors @ ((vectors.T @ (scale * w)) / eigenvalues))
     results: dict[int, LimbResult] = {}
     for s in limb_sets:
         j, c = s.wrench_systems, s.compliances
