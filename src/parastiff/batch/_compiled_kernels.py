@@ -10,8 +10,12 @@ from .status import OK, SINGULAR, UNDECIDED, UNREACHABLE
 BLOCK = 512
 """Poses per scratch block: the parallel loop runs over blocks of this size."""
 
+FAST_MATH = {"contract", "arcp", "reassoc", "nsz"}
+"""LLVM fast-math flags: fused multiply-add, reciprocals and reassociation allowed;
+NaN and infinity semantics kept (the status logic tests for NaN)."""
 
-@numba.njit(cache=True, nogil=True)
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
 def _body(  # type: ignore[no-untyped-def]
     poses, base, local, rigidity, lo, hi, inv_l, w_scaled, max_condition,
     want_k, want_f, vwi, defl, kout, forces, cond, status, start, stop,
@@ -130,7 +134,7 @@ def _body(  # type: ignore[no-untyped-def]
                 forces[q, i] = k_limb[i] * t
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
 def serial(  # type: ignore[no-untyped-def]
     poses, base, local, rigidity, lo, hi, inv_l, w_scaled, max_condition,
     want_k, want_f, vwi, defl, kout, forces, cond, status,
@@ -142,7 +146,7 @@ def serial(  # type: ignore[no-untyped-def]
     )
 
 
-@numba.njit(cache=True, nogil=True, parallel=True)
+@numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
 def parallel(  # type: ignore[no-untyped-def]
     poses, base, local, rigidity, lo, hi, inv_l, w_scaled, max_condition,
     want_k, want_f, vwi, defl, kout, forces, cond, status,

@@ -62,13 +62,14 @@ def solve_free_coordinates(geometry: BatchGeometry, poses: Array, solved: tuple[
     ignored for them). Jacobian rows: dL_i = s_i . dp + (b_i x s_i) . E d(rpy).
 
     Returns:
-        the completed N x 6 poses and a mask of the poses where it converged.
+        the completed N x 6 poses (``poses`` itself when nothing is solved) and
+        a mask of the poses where it converged.
 
     """
-    out = np.array(poses, dtype=np.float64, copy=True)
-    converged = np.ones(out.shape[0], dtype=bool)
+    converged = np.ones(poses.shape[0], dtype=bool)
     if not solved:
-        return out, converged
+        return poses, converged  # nothing to solve: no copy of N x 6 poses
+    out = np.array(poses, dtype=np.float64, copy=True)
     free = np.array([POSE_COORDINATES.index(c) for c in solved])
     fixed = np.flatnonzero(geometry.fixed_length)
     anchors, local = geometry.base_points[fixed], geometry.platform_points[fixed]
