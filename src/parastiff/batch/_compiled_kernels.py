@@ -12,8 +12,9 @@ segments do not overlap. Stages per sub-block:
 1. gather the poses into segments (the tail of a short sub-block repeats its last pose);
 2. sin/cos of the three angles (``_sincos``, a polynomial; angles beyond
    ``TRIG_RANGE`` are redone with ``np.sin``/``np.cos``) and R;
-3. per limb: B_i - A_i = p + R b_i - A_i, L_i, the stroke test, $'_i and
-   K' += k_i $'_i $'_i^T on the 21 lower entries;
+3. per pair of limbs (one pass over the K' segments for two limbs): B_i - A_i =
+   p + R b_i - A_i, L_i, the stroke test, $'_i and K' += k_i $'_i $'_i^T on the
+   21 lower entries; $'_i and k_i are kept only when the forces are asked for;
 4. per pose: Cholesky factor L of K' (a non-positive pivot marks the pose
    singular; the pivot is replaced by 1 so that the arithmetic carries on),
    M = L^-1, the bound tr(K') |M|_F^2, D' = M^T M W', W'.D' and the status;
@@ -84,7 +85,7 @@ def _sincos(x):  # type: ignore[no-untyped-def]
     return sv, cv
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
 def _store_rotation(s, p, cr, sr, cp, sp, cy, sy):  # type: ignore[no-untyped-def]
     """R = Rz(yaw) Ry(pitch) Rx(roll) of pose p into the R segments."""
     s[(R_ + 0) * SUB + p] = cy * cp
@@ -98,56 +99,136 @@ def _store_rotation(s, p, cr, sr, cp, sp, cy, sy):  # type: ignore[no-untyped-de
     s[(R_ + 8) * SUB + p] = cp * cr
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
+def _line(s, p, lx, ly, lz, ax, ay, az, rigidity, lo, hi, inv_l):  # type: ignore[no-untyped-def]
+    """$'_i, k_i and the stroke flag (1.0 where L_i is outside [lo, hi]) of one limb at pose p.
+
+    The limb's platform point is b = (lx, ly, lz) [m, platform frame] and its base
+    point A = (ax, ay, az) [m]; k = E A / L [N/m].
+    """
+    r00, r01, r02 = s[(R_ + 0) * SUB + p], s[(R_ + 1) * SUB + p], s[(R_ + 2) * SUB + p]
+    r10, r11, r12 = s[(R_ + 3) * SUB + p], s[(R_ + 4) * SUB + p], s[(R_ + 5) * SUB + p]
+    r20, r21, r22 = s[(R_ + 6) * SUB + p], s[(R_ + 7) * SUB + p], s[(R_ + 8) * SUB + p]
+    bx = r00 * lx + r01 * ly + r02 * lz
+    by = r10 * lx + r11 * ly + r12 * lz
+    bz = r20 * lx + r21 * ly + r22 * lz
+    ux = s[(P_ + 0) * SUB + p] + bx - ax
+    uy = s[(P_ + 1) * SUB + p] + by - ay
+    uz = s[(P_ + 2) * SUB + p] + bz - az
+    length = np.sqrt(ux * ux + uy * uy + uz * uz)
+    outside = 1.0 if (length < lo) | (length > hi) else 0.0
+    inv_length = 1.0 / length
+    l0, l1, l2 = ux * inv_length, uy * inv_length, uz * inv_length
+    l3 = (by * l2 - bz * l1) * inv_l
+    l4 = (bz * l0 - bx * l2) * inv_l
+    l5 = (bx * l1 - by * l0) * inv_l
+    return l0, l1, l2, l3, l4, l5, rigidity * inv_length, outside
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
+def _store_line(lv, p, l0, l1, l2, l3, l4, l5, k):  # type: ignore[no-untyped-def]
+    """$' and k of pose p into the seven segments of ``lv`` (kept for the forces)."""
+    lv[p], lv[SUB + p], lv[2 * SUB + p] = l0, l1, l2
+    lv[3 * SUB + p], lv[4 * SUB + p], lv[5 * SUB + p] = l3, l4, l5
+    lv[6 * SUB + p] = k
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
+def _accumulate(s, p, l0, l1, l2, l3, l4, l5, k):  # type: ignore[no-untyped-def]
+    """K' += k $' $'^T at pose p (the 21 lower entries)."""
+    k0, k1, k2, k3, k4, k5 = k * l0, k * l1, k * l2, k * l3, k * l4, k * l5
+    s[(K_ + 0) * SUB + p] += k0 * l0
+    s[(K_ + 1) * SUB + p] += k1 * l0
+    s[(K_ + 2) * SUB + p] += k1 * l1
+    s[(K_ + 3) * SUB + p] += k2 * l0
+    s[(K_ + 4) * SUB + p] += k2 * l1
+    s[(K_ + 5) * SUB + p] += k2 * l2
+    s[(K_ + 6) * SUB + p] += k3 * l0
+    s[(K_ + 7) * SUB + p] += k3 * l1
+    s[(K_ + 8) * SUB + p] += k3 * l2
+    s[(K_ + 9) * SUB + p] += k3 * l3
+    s[(K_ + 10) * SUB + p] += k4 * l0
+    s[(K_ + 11) * SUB + p] += k4 * l1
+    s[(K_ + 12) * SUB + p] += k4 * l2
+    s[(K_ + 13) * SUB + p] += k4 * l3
+    s[(K_ + 14) * SUB + p] += k4 * l4
+    s[(K_ + 15) * SUB + p] += k5 * l0
+    s[(K_ + 16) * SUB + p] += k5 * l1
+    s[(K_ + 17) * SUB + p] += k5 * l2
+    s[(K_ + 18) * SUB + p] += k5 * l3
+    s[(K_ + 19) * SUB + p] += k5 * l4
+    s[(K_ + 20) * SUB + p] += k5 * l5
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
+def _accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn):  # type: ignore[no-untyped-def]
+    """K' += k $' $'^T + kn $'' $''^T at pose p: one read-modify-write of each entry for two limbs."""
+    k0, k1, k2, k3, k4, k5 = k * l0, k * l1, k * l2, k * l3, k * l4, k * l5
+    j0, j1, j2, j3, j4, j5 = kn * n0, kn * n1, kn * n2, kn * n3, kn * n4, kn * n5
+    s[(K_ + 0) * SUB + p] += k0 * l0 + j0 * n0
+    s[(K_ + 1) * SUB + p] += k1 * l0 + j1 * n0
+    s[(K_ + 2) * SUB + p] += k1 * l1 + j1 * n1
+    s[(K_ + 3) * SUB + p] += k2 * l0 + j2 * n0
+    s[(K_ + 4) * SUB + p] += k2 * l1 + j2 * n1
+    s[(K_ + 5) * SUB + p] += k2 * l2 + j2 * n2
+    s[(K_ + 6) * SUB + p] += k3 * l0 + j3 * n0
+    s[(K_ + 7) * SUB + p] += k3 * l1 + j3 * n1
+    s[(K_ + 8) * SUB + p] += k3 * l2 + j3 * n2
+    s[(K_ + 9) * SUB + p] += k3 * l3 + j3 * n3
+    s[(K_ + 10) * SUB + p] += k4 * l0 + j4 * n0
+    s[(K_ + 11) * SUB + p] += k4 * l1 + j4 * n1
+    s[(K_ + 12) * SUB + p] += k4 * l2 + j4 * n2
+    s[(K_ + 13) * SUB + p] += k4 * l3 + j4 * n3
+    s[(K_ + 14) * SUB + p] += k4 * l4 + j4 * n4
+    s[(K_ + 15) * SUB + p] += k5 * l0 + j5 * n0
+    s[(K_ + 16) * SUB + p] += k5 * l1 + j5 * n1
+    s[(K_ + 17) * SUB + p] += k5 * l2 + j5 * n2
+    s[(K_ + 18) * SUB + p] += k5 * l3 + j5 * n3
+    s[(K_ + 19) * SUB + p] += k5 * l4 + j5 * n4
+    s[(K_ + 20) * SUB + p] += k5 * l5 + j5 * n5
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
 def _add_limb(s, lv, lx, ly, lz, ax, ay, az, rigidity, lo, hi, inv_l):  # type: ignore[no-untyped-def]
-    """Limb i (platform point b = (lx, ly, lz), base point A = (ax, ay, az)) for every pose of the sub-block.
+    """One limb (arguments as ``_line``) for every pose of the sub-block.
 
-    Adds k $' $'^T to the K' segments and 1 to the stroke counter where L is
-    outside [lo, hi]; stores $' and k in the seven segments of ``lv`` (for the forces).
+    Adds k $' $'^T to the K' segments and the stroke flag to the stroke counter;
+    stores $' and k in the seven segments of ``lv``.
     """
     for p in range(SUB):
-        r00, r01, r02 = s[(R_ + 0) * SUB + p], s[(R_ + 1) * SUB + p], s[(R_ + 2) * SUB + p]
-        r10, r11, r12 = s[(R_ + 3) * SUB + p], s[(R_ + 4) * SUB + p], s[(R_ + 5) * SUB + p]
-        r20, r21, r22 = s[(R_ + 6) * SUB + p], s[(R_ + 7) * SUB + p], s[(R_ + 8) * SUB + p]
-        bx = r00 * lx + r01 * ly + r02 * lz
-        by = r10 * lx + r11 * ly + r12 * lz
-        bz = r20 * lx + r21 * ly + r22 * lz
-        ux = s[(P_ + 0) * SUB + p] + bx - ax
-        uy = s[(P_ + 1) * SUB + p] + by - ay
-        uz = s[(P_ + 2) * SUB + p] + bz - az
-        length = np.sqrt(ux * ux + uy * uy + uz * uz)
-        s[U_ * SUB + p] += 1.0 if (length < lo) | (length > hi) else 0.0
-        inv_length = 1.0 / length
-        l0, l1, l2 = ux * inv_length, uy * inv_length, uz * inv_length
-        l3 = (by * l2 - bz * l1) * inv_l
-        l4 = (bz * l0 - bx * l2) * inv_l
-        l5 = (bx * l1 - by * l0) * inv_l
-        k = rigidity * inv_length
-        k0, k1, k2, k3, k4, k5 = k * l0, k * l1, k * l2, k * l3, k * l4, k * l5
-        s[(K_ + 0) * SUB + p] += k0 * l0
-        s[(K_ + 1) * SUB + p] += k1 * l0
-        s[(K_ + 2) * SUB + p] += k1 * l1
-        s[(K_ + 3) * SUB + p] += k2 * l0
-        s[(K_ + 4) * SUB + p] += k2 * l1
-        s[(K_ + 5) * SUB + p] += k2 * l2
-        s[(K_ + 6) * SUB + p] += k3 * l0
-        s[(K_ + 7) * SUB + p] += k3 * l1
-        s[(K_ + 8) * SUB + p] += k3 * l2
-        s[(K_ + 9) * SUB + p] += k3 * l3
-        s[(K_ + 10) * SUB + p] += k4 * l0
-        s[(K_ + 11) * SUB + p] += k4 * l1
-        s[(K_ + 12) * SUB + p] += k4 * l2
-        s[(K_ + 13) * SUB + p] += k4 * l3
-        s[(K_ + 14) * SUB + p] += k4 * l4
-        s[(K_ + 15) * SUB + p] += k5 * l0
-        s[(K_ + 16) * SUB + p] += k5 * l1
-        s[(K_ + 17) * SUB + p] += k5 * l2
-        s[(K_ + 18) * SUB + p] += k5 * l3
-        s[(K_ + 19) * SUB + p] += k5 * l4
-        s[(K_ + 20) * SUB + p] += k5 * l5
-        lv[p], lv[SUB + p], lv[2 * SUB + p] = l0, l1, l2
-        lv[3 * SUB + p], lv[4 * SUB + p], lv[5 * SUB + p] = l3, l4, l5
-        lv[6 * SUB + p] = k
+        l0, l1, l2, l3, l4, l5, k, outside = _line(s, p, lx, ly, lz, ax, ay, az, rigidity, lo, hi, inv_l)
+        s[U_ * SUB + p] += outside
+        _accumulate(s, p, l0, l1, l2, l3, l4, l5, k)
+        _store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
+def _add_limb_pair(  # type: ignore[no-untyped-def]
+    s, lx, ly, lz, ax, ay, az, rigidity, lo, hi, mx, my, mz, bx, by, bz, rigidity2, lo2, hi2, inv_l,
+):
+    """Two limbs (b = (lx, ly, lz), A = (ax, ay, az) and b = (mx, my, mz), A = (bx, by, bz)) in one pass.
+
+    As ``_add_limb`` without storing $' and k, and with half the read-modify-writes of the K' segments.
+    """
+    for p in range(SUB):
+        l0, l1, l2, l3, l4, l5, k, outside = _line(s, p, lx, ly, lz, ax, ay, az, rigidity, lo, hi, inv_l)
+        n0, n1, n2, n3, n4, n5, kn, outside2 = _line(s, p, mx, my, mz, bx, by, bz, rigidity2, lo2, hi2, inv_l)
+        s[U_ * SUB + p] += outside + outside2
+        _accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn)
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
+def _add_limb_pair_lines(  # type: ignore[no-untyped-def]
+    s, lv, lv2, lx, ly, lz, ax, ay, az, rigidity, lo, hi, mx, my, mz, bx, by, bz, rigidity2, lo2, hi2, inv_l,
+):
+    """As ``_add_limb_pair``, also storing $' and k of the two limbs in ``lv`` and ``lv2``."""
+    for p in range(SUB):
+        l0, l1, l2, l3, l4, l5, k, outside = _line(s, p, lx, ly, lz, ax, ay, az, rigidity, lo, hi, inv_l)
+        n0, n1, n2, n3, n4, n5, kn, outside2 = _line(s, p, mx, my, mz, bx, by, bz, rigidity2, lo2, hi2, inv_l)
+        s[U_ * SUB + p] += outside + outside2
+        _accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn)
+        _store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
+        _store_line(lv2, p, n0, n1, n2, n3, n4, n5, kn)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
@@ -267,7 +348,22 @@ def _body(  # type: ignore[no-untyped-def]
                 _store_rotation(s, p, np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw))
         for j in range(K_ * SUB, (U_ + 1) * SUB):
             s[j] = 0.0
-        for i in range(n_limb):
+        for i in range(0, n_limb - 1, 2):
+            if want_f:
+                _add_limb_pair_lines(
+                    s, ln[7 * i * SUB : (7 * i + 7) * SUB], ln[(7 * i + 7) * SUB : (7 * i + 14) * SUB],
+                    local[i, 0], local[i, 1], local[i, 2], base[i, 0], base[i, 1], base[i, 2], rigidity[i], lo[i], hi[i],
+                    local[i + 1, 0], local[i + 1, 1], local[i + 1, 2], base[i + 1, 0], base[i + 1, 1], base[i + 1, 2],
+                    rigidity[i + 1], lo[i + 1], hi[i + 1], inv_l,
+                )
+            else:
+                _add_limb_pair(
+                    s, local[i, 0], local[i, 1], local[i, 2], base[i, 0], base[i, 1], base[i, 2], rigidity[i], lo[i], hi[i],
+                    local[i + 1, 0], local[i + 1, 1], local[i + 1, 2], base[i + 1, 0], base[i + 1, 1], base[i + 1, 2],
+                    rigidity[i + 1], lo[i + 1], hi[i + 1], inv_l,
+                )
+        if n_limb % 2 == 1:  # the last limb alone
+            i = n_limb - 1
             o = 7 * i * SUB if want_f else 0
             _add_limb(
                 s, ln[o : o + 7 * SUB], local[i, 0], local[i, 1], local[i, 2], base[i, 0], base[i, 1], base[i, 2],
