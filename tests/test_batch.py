@@ -155,3 +155,43 @@ def test_progress_is_reported_per_chunk(paper_mech):
     res = analyze_many(paper_mech, poses, np.ones(6), chunk_size=4, progress=lambda done, total: calls.append((done, total)))
     assert calls == [(4, 10), (8, 10), (10, 10)]
     assert res.ok.all() and not res.vwi.flags.writeable
+
+
+def test_numba_kernel_odd_limb_count_large_angles_and_partial_blocks(paper_mech):
+    # No bundled model has an odd number of limbs (the kernel then takes a single-limb
+    # pass after the pairs) or angles beyond the kernel's polynomial sin/cos range
+    # (redone with np.sin/np.cos); 7 limbs, whole turns added and 1 + 2 * 128 + 5
+    # poses (a short last sub-block) cover them. Tolerance as in
+    # test_backends_agree_on_a_large_batch: Cholesky vs eigen-decomposition, rounding only.
+    require_module("numba", NUMBA_HINT)
+    from parastiff.batch.kernel_numba import evaluate_numba
+    from parastiff.batch.kernel_numpy import evaluate_numpy
+
+    g = BatchGeometry.from_mechanism(paper_mech)
+    turn = np.array([[0.8, -0.6, 0.0], [0.6, 0.8, 0.0], [0.0, 0.0, 1.0]])
+    seven = dataclasses.replace(
+        g,
+        base_points=np.r_[g.base_points, g.base_points[:1] @ turn.T],
+        platform_points=np.r_[g.platform_points, g.platform_points[:1] @ turn.T],
+        axial_rigidity=np.r_[g.axial_rigidity, 1.3 * g.axial_rigidity[0]],
+        min_length=np.r_[g.min_length, g.min_length[0]],
+        max_length=np.r_[g.max_length, g.max_length[0]],
+        fixed_length=np.r_[g.fixed_length, g.fixed_length[0]],
+    )
+    poses = random_poses(paper_mech, 261, seed=9)
+    poses[::3, 3:] += 2 * np.pi * np.array([1.0, -3.0, 40000.0])  # yaw beyond 1e5 rad every third pose
+    poses[::7, 2] += 0.3  # every seventh pose above the strokes
+    w = np.array(WRENCHES[2])
+    exact = evaluate_numpy(seven, poses, w, want_stiffness=True, want_forces=True)
+    for parallel in (False, True):
+        out = evaluate_numba(seven, poses, w, want_stiffness=True, want_forces=True, parallel=parallel)
+        np.testing.assert_array_equal(out["status"], exact["status"])
+        ok = out["status"] == status.OK
+        assert 0 < ok.sum() < len(poses)
+        np.testing.assert_allclose(out["vwi"][ok], exact["vwi"][ok], rtol=1e-11)
+        for key in ("deflection", "forces"):
+            np.testing.assert_allclose(out[key][ok], exact[key][ok], rtol=0, atol=1e-11 * np.abs(exact[key][ok]).max())
+            assert np.isnan(out[key][~ok]).all()
+        reach = out["status"] != status.UNREACHABLE
+        np.testing.assert_allclose(out["stiffness"][reach], exact["stiffness"][reach], rtol=0, atol=1e-12 * np.abs(exact["stiffness"][reach]).max())
+        assert np.isnan(out["stiffness"][~reach]).all()
