@@ -21,10 +21,13 @@ from parastiff.batch import BatchGeometry, analyze_many
 from parastiff.workspace import WorkspaceGrid, vwi_map
 from parastiff.workspace.sweep import SWEEP_CHUNK, chunk_stats, sweep_designs
 
-FLOPS_PER_POSE = 800
-"""Floating-point operations of one 6-limb pose in the fused kernel, counted by hand
-(closure ~90, K assembly 6 x 48, Cholesky ~90, L^-1 and traces ~100, two solves 72,
-VWI and outputs ~20; plus 6 sin/cos, ~12 sqrt and ~45 divisions, counted as one each)."""
+FLOPS_PER_POSE = 1020
+"""Floating-point operations of one 6-limb pose in the fused kernel, counted by hand from
+its source: polynomial sin/cos of three angles ~130 (range reduction and both
+polynomials per angle) and R ~20; per limb ~93 (R b, B - A, length, $', k, and
+k $' $'^T on the 21 lower entries of K': 6 + 2 x 21), 6 x 93 = 558; Cholesky 97,
+L^-1 85, the two traces 46, D' = L^-T L^-1 W' 72, W'.D', VWI and outputs ~15.
+The 12 square roots and 13 divisions count as one each."""
 
 
 def timed(fn, repeat):

@@ -1,8 +1,8 @@
 """The compiled kernel: closure, K, Cholesky solve and VWI per pose, fused (numba).
 
-Same formulas as :mod:`parastiff.batch.kernel_numpy`, one pose at a time with
-every intermediate in a few scalars and a 6 x 6 scratch block, so N poses cost
-one pass over the N x 6 input and the outputs. Per pose:
+Same formulas as :mod:`parastiff.batch.kernel_numpy`, evaluated on sub-blocks of
+poses held struct-of-arrays in a small scratch vector (vectorised across poses),
+so N poses cost one pass over the N x 6 input and the outputs. Per pose:
 
 1. R from roll-pitch-yaw, B_i = p + R b_i, L_i, s_i, $'_i = (s_i; (R b_i) x s_i / l);
    a length outside [min_i, max_i] (within the tolerance) marks the pose unreachable.
