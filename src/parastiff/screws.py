@@ -10,8 +10,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .spatial import cross
-
 Matrix = NDArray[np.float64]
 
 RANK_TOLERANCE = 1e-9
@@ -27,19 +25,6 @@ def twist_rank(twists: Matrix, tolerance: float = RANK_TOLERANCE) -> int:
         return 0
     s = np.linalg.svd(twists, compute_uv=False)
     return int(np.sum(s > tolerance * max(s[0], 1e-300)))
-
-
-def reciprocal_wrenches(twists: Matrix, tolerance: float = RANK_TOLERANCE) -> Matrix:
-    """Orthonormal basis (6 x k) of the wrenches reciprocal to every column of ``twists``.
-
-    The reciprocity condition W^T T = 0 is a plain null space once a twist is read
-    as (v; w) and a wrench as (F; M); the basis is the null space of T^T.
-    """
-    if twists.shape[1] == 0:
-        return np.eye(6)
-    _, s, vt = np.linalg.svd(twists.T, full_matrices=True)
-    rank = int(np.sum(s > tolerance * max(s[0], 1e-300)))
-    return vt[rank:].T.copy()
 
 
 def split_wrench_batch(twists: Matrix, actuated: int | None, tolerance: float = RANK_TOLERANCE) -> tuple[Matrix, Matrix, NDArray[np.bool_]]:
@@ -92,14 +77,6 @@ def normalise_line_wrenches(wrenches: Matrix, directions: Matrix) -> Matrix:
     force_norm = np.sqrt((wrenches[:, :3] ** 2).sum(axis=1))
     sign = np.where((wrenches[:, :3] * directions).sum(axis=1) < 0.0, -1.0, 1.0)
     return wrenches * (sign / force_norm)[:, None]
-
-
-def move_twist_reference(twists: Matrix, from_points: Matrix, to_point: NDArray[np.float64]) -> Matrix:
-    """Twists (g x 6 x m) about ``from_points`` (g x 3) re-expressed about ``to_point``: v' = v + w x (to - from)."""
-    r = to_point - from_points  # g x 3
-    moved = twists.copy()
-    moved[:, :3, :] += cross(twists[:, 3:, :].transpose(0, 2, 1), r[:, None, :]).transpose(0, 2, 1)
-    return moved
 
 
 def spherical_joint_twists(points: Matrix, reference: NDArray[np.float64]) -> Matrix:

@@ -76,17 +76,6 @@ def rotation_vector_to_matrix(theta: ArrayLike) -> NDArray[np.float64]:
     return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
 
 
-def matrix_to_rotation_vector(rotation: ArrayLike) -> NDArray[np.float64]:
-    """Rotation vector [rad] of a rotation matrix (angle below pi)."""
-    r = np.asarray(rotation, dtype=np.float64)
-    cos_angle = np.clip((np.trace(r) - 1.0) / 2.0, -1.0, 1.0)
-    angle = float(np.arccos(cos_angle))
-    axis_times_sin = 0.5 * np.array([r[2, 1] - r[1, 2], r[0, 2] - r[2, 0], r[1, 0] - r[0, 1]])
-    if angle < 1e-8:
-        return axis_times_sin
-    return axis_times_sin * (angle / np.sin(angle))
-
-
 @dataclass(frozen=True)
 class Pose:
     """Platform pose: reference-point position [m] and URDF roll-pitch-yaw [rad].

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -37,13 +35,3 @@ def positive_number(value: float, what: str) -> float:
     if not np.isfinite(number) or number <= 0.0:
         raise InvalidInputError(f"{what} must be a positive finite number, got {number!r}")
     return number
-
-
-def parse_number_list(text: str, length: int, what: str) -> NDArray[np.float64]:
-    """Parse ``"a,b,c"`` (commas or spaces) into a finite vector of ``length`` numbers."""
-    parts: Sequence[str] = [p for p in text.replace(",", " ").split() if p]
-    try:
-        numbers = [float(p) for p in parts]
-    except ValueError as exc:
-        raise InvalidInputError(f"{what} must be {length} comma-separated numbers, got {text!r}") from exc
-    return finite_vector(numbers, length, what)

@@ -50,7 +50,6 @@ class Mechanism:
     free_flyer_id: int | None
     limbs: tuple[Limb, ...]
     data: pin.Data = field(init=False, repr=False)
-    limb_velocity_columns: tuple[list[int], ...] = field(init=False, repr=False)
     limb_batches: tuple[LimbBatch, ...] = field(init=False, repr=False)
     strokes: tuple[list[float] | None, ...] = field(init=False, repr=False)
     closed_form: Any = field(init=False, repr=False)
@@ -68,7 +67,6 @@ class Mechanism:
         pin.framesForwardKinematics(self.model, self.data, pin.neutral(self.model))
         home = self.data.oMf[self.platform_frame_id]
         self.home_pose = Pose.from_matrix(home.rotation, home.translation)
-        self.limb_velocity_columns = tuple([self.model.joints[j].idx_v for j in limb.joint_ids] for limb in self.limbs)
         self.limb_batches = batch_limbs(self.model, self.limbs)
         self.strokes = tuple(self._stroke_of(limb) for limb in self.limbs)
         from .closure import ClosedFormStart
