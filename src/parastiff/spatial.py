@@ -63,7 +63,7 @@ def matrix_to_rpy(rotation: ArrayLike) -> NDArray[np.float64]:
     pitch = np.arctan2(-r[2, 0], np.hypot(r[0, 0], r[1, 0]))
     roll = np.arctan2(r[2, 1], r[2, 2])
     yaw = np.arctan2(r[1, 0], r[0, 0])
-    return np.array([roll, pitch, yaw])
+    return np.array([roll, pitch, yaw]) + 0.0  # + 0.0 turns -0.0 into 0.0
 
 
 def rotation_vector_to_matrix(theta: ArrayLike) -> NDArray[np.float64]:
