@@ -34,7 +34,9 @@ WINDOW = (1000, 750)  # [px]
 MARGIN = 100  # 8-bit channel margin of a pixel class (see the module docstring)
 PRESENT = 2500  # [px] a colour is "present": the limbs and arrows of one sign cover 4000-10000 here
 ABSENT = 400  # [px] a colour is "absent": the axes lines alone stay below this
-CHROMIUM_TIMEOUT = 90.0  # [s] one screenshot takes ~3 s here; the machine is shared
+CHROMIUM_TIMEOUT = 45.0  # [s] one screenshot takes ~3 s here; the machine is shared
+CHROMIUM_ATTEMPTS = 3  # headless Chromium now and then stalls for good on a page (seen once in ~30 runs of the sweep page);
+# a stalled attempt is killed and the page loaded again in a fresh profile, so a real failure still fails every attempt
 
 CHROMIUM_FLAGS = [
     "--headless",
@@ -76,8 +78,19 @@ def processes_mentioning(marker: str) -> list[int]:
 def screenshot(chromium: str, url: str, out: Path, profile: Path) -> str:
     """Load ``url`` in headless Chromium (fresh profile), save a PNG, return the browser's log (console included).
 
-    Its process group is killed on timeout.
+    An attempt that stalls past CHROMIUM_TIMEOUT is killed (its process group) and
+    the page is loaded again in a fresh profile, at most CHROMIUM_ATTEMPTS times.
     """
+    for attempt in range(1, CHROMIUM_ATTEMPTS + 1):
+        attempt_profile = profile if attempt == 1 else profile.with_name(f"{profile.name}-retry{attempt}")
+        log = _screenshot_once(chromium, url, out, attempt_profile)
+        if log is not None:
+            return log
+    pytest.fail(f"chromium stalled {CHROMIUM_ATTEMPTS} times (over {CHROMIUM_TIMEOUT} s each) on {url}")
+
+
+def _screenshot_once(chromium: str, url: str, out: Path, profile: Path) -> str | None:
+    """One Chromium run; None when it stalled and was killed."""
     proc = subprocess.Popen(
         [chromium, *CHROMIUM_FLAGS, "--enable-logging=stderr", "--v=0", f"--user-data-dir={profile}", f"--screenshot={out}", url],
         stdout=subprocess.DEVNULL,
@@ -89,7 +102,7 @@ def screenshot(chromium: str, url: str, out: Path, profile: Path) -> str:
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.communicate()
-        pytest.fail(f"chromium took longer than {CHROMIUM_TIMEOUT} s on {url}")
+        return None
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
