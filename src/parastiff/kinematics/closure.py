@@ -131,7 +131,52 @@ def _closed_form_start(mech: Mechanism, rotation: NDArray[np.float64], position:
     q[start.q_index2[ok]] = t2[ok]
     slides = start.q_index_prismatic >= 0
     q[start.q_index_prismatic[slides]] = (lengths - start.home_lengths)[slides]
+    tip = start.tip
+    if tip is not None and ok[tip.row]:
+        row = tip.row
+        turned = rotation_vector_to_matrix(start.solver.axis1[row] * t1[row]) @ rotation_vector_to_matrix(start.solver.axis2[row] * t2[row])
+        angles = tip.angles(turned.T @ rotation @ mech.home_pose.rotation.T)
+        if angles is not None:
+            q[tip.q_index] = angles
     return q
+
+
+@dataclass(frozen=True)
+class TipSphere:
+    """Closed form of the spherical joint in the tree of the limb that carries the platform.
+
+    With the base joint's angles known, the three revolute joints of the tip S must
+    produce M = exp(c1 f1) exp(c2 f2) exp(c3 f3) (axes at the zero configuration).
+    Since exp(c3 f3) c3 = c3, (f1, f2) solve subproblem 2 for c3 -> M c3, and f3
+    is the angle about c3 of (exp(c1 f1) exp(c2 f2))^T M (subproblem 1).
+
+    Attributes:
+        row: the carrier's row in :class:`ClosedFormStart`.
+        axes: c1, c2, c3 (3 x 3, rows) at the zero configuration.
+        q_index: the three joints' indices in q.
+        solver: subproblem 2 for (c1, c2) turning c3.
+
+    """
+
+    row: int
+    axes: NDArray[np.float64]
+    q_index: NDArray[np.intp]
+    solver: TwoAxisSolver
+
+    def angles(self, m: NDArray[np.float64]) -> NDArray[np.float64] | None:
+        """(f1, f2, f3) [rad] with exp(c1 f1) exp(c2 f2) exp(c3 f3) = m, nearest to zero; None if unreachable."""
+        c1, c2, c3 = self.axes
+        f1, f2, ok = self.solver.solve((m @ c3)[None])
+        if not ok[0]:
+            return None
+        rest = (rotation_vector_to_matrix(c1 * f1[0]) @ rotation_vector_to_matrix(c2 * f2[0])).T @ m
+        u = c1 - c3 * float(c1 @ c3)
+        if float(u @ u) < 1e-12:
+            u = c2 - c3 * float(c2 @ c3)
+        u = u / np.sqrt(float(u @ u))
+        turned = rest @ u
+        f3 = float(np.arctan2(c3 @ cross(u, turned), u @ turned))
+        return np.array([f1[0], f2[0], f3])
 
 
 @dataclass(frozen=True)
@@ -145,6 +190,7 @@ class ClosedFormStart:
         solver: subproblem 2 for the two base-joint axes that turn each limb.
         q_index1, q_index2: their indices in q.
         q_index_prismatic: index of the prismatic joint in q, or -1.
+        tip: closed form of the carrier's tree S joint (hanging layout), or None.
 
     """
 
@@ -155,6 +201,7 @@ class ClosedFormStart:
     q_index1: NDArray[np.intp]
     q_index2: NDArray[np.intp]
     q_index_prismatic: NDArray[np.intp]
+    tip: TipSphere | None
 
     @classmethod
     def of(cls, mech: Mechanism) -> ClosedFormStart:
@@ -187,7 +234,22 @@ class ClosedFormStart:
             q_index1=np.array(rows["i1"], dtype=np.intp),
             q_index2=np.array(rows["i2"], dtype=np.intp),
             q_index_prismatic=np.array(rows["ip"], dtype=np.intp),
+            tip=_tip_sphere(mech),
         )
+
+
+def _tip_sphere(mech: Mechanism) -> TipSphere | None:
+    for row, limb in enumerate(mech.limbs):
+        if limb.carries_platform and limb.groups[-1].kind == "S":
+            joints = limb.groups[-1].joints
+            axes = np.array([j.direction for j in joints])
+            return TipSphere(
+                row=row,
+                axes=axes,
+                q_index=np.array([mech.model.joints[j.joint_id].idx_q for j in joints], dtype=np.intp),
+                solver=TwoAxisSolver.of(axes[0][None], axes[1][None], axes[2][None]),
+            )
+    return None
 
 
 def _newton_refine(mech: Mechanism, q: NDArray[np.float64], target: pin.SE3) -> NDArray[np.float64]:

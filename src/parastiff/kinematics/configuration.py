@@ -133,15 +133,13 @@ class Configuration:
         p = self.reference_point
         out = []
         for batch, jac in zip(mech.limb_batches, self._batch_jacobians, strict=True):
-            idx = list(batch.indices)
-            names = [mech.limbs[i].name for i in idx]
-            _check_gimbal_lock(batch, jac, names, [mech.limbs[i] for i in idx])
-            b = self._platform_points[idx]
-            a = np.array([mech.limbs[i].base_point for i in idx])
+            _check_gimbal_lock(batch, jac)
+            b = self._platform_points[list(batch.indices)]
+            a = batch.base_points
             twists = np.concatenate([jac, spherical_joint_twists(b, p)], axis=2) if batch.closed else jac
             constraint, actuation, regular = split_wrench_batch(twists, batch.actuated_column)
             if not regular.all():
-                bad = ", ".join(n for n, ok in zip(names, regular, strict=True) if not ok)
+                bad = ", ".join(n for n, ok in zip(batch.names, regular, strict=True) if not ok)
                 raise SingularConfigurationError(f"limbs {bad}: the wrench system changes at this pose (a singularity of the limb)")
             axis = b - a
             if constraint.shape[2] == 1:
@@ -175,26 +173,14 @@ class Configuration:
     @cached_property
     def limb_sets(self) -> tuple[LimbSet, ...]:
         """What the stiffness layer needs of every limb (wrench systems, compliances), batched."""
-        mech = self.mechanism
         out = []
         for bk in self._batches:
-            idx = bk.batch.indices
-            limbs = [mech.limbs[i] for i in idx]
-            names = tuple(limb.name for limb in limbs)
+            batch = bk.batch
             j = bk.wrench_systems
-            c = limb_compliances(j, bk.base_points, bk.platform_points, self.reference_point, tuple(limb.rod for limb in limbs), names)
-            out.append(
-                LimbSet(
-                    idx,
-                    names,
-                    tuple(limb.type for limb in limbs),
-                    j,
-                    c,
-                    bk.base_points,
-                    bk.platform_points,
-                    tuple(limb.actuated for limb in limbs),
-                )
+            c = limb_compliances(
+                j, bk.base_points, bk.platform_points, self.reference_point, tuple(limb.rod for limb in batch.limbs), batch.names
             )
+            out.append(LimbSet(batch.indices, batch.names, batch.types, j, c, bk.base_points, bk.platform_points, batch.actuated))
         return tuple(out)
 
     @property
@@ -232,7 +218,7 @@ class Configuration:
         return worst
 
 
-def _check_gimbal_lock(batch: LimbBatch, jacobians: Matrix, names: list[str], limbs: list[Limb]) -> None:
+def _check_gimbal_lock(batch: LimbBatch, jacobians: Matrix) -> None:
     """Raise when an S joint made of three revolute joints has lost rank (gimbal lock).
 
     The two axes of a U joint keep the angle the model gives them (checked at
@@ -246,8 +232,8 @@ def _check_gimbal_lock(batch: LimbBatch, jacobians: Matrix, names: list[str], li
         locked = np.flatnonzero(measure < GIMBAL_LOCK_TOLERANCE)
         if locked.size:
             g = int(locked[0])
-            group = [grp for grp in limbs[g].groups if grp.kind in ("U", "S")][number]
+            group = [grp for grp in batch.limbs[g].groups if grp.kind in ("U", "S")][number]
             raise SingularConfigurationError(
-                f"limb {names[g]}: its {group.kind} joint ({', '.join(j.name for j in group.joints)}) has lost rank "
+                f"limb {batch.names[g]}: its {group.kind} joint ({', '.join(j.name for j in group.joints)}) has lost rank "
                 f"at this pose (gimbal lock of the revolute joints modelling it, measure {measure[g]:.2g})"
             )

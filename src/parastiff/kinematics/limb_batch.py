@@ -22,6 +22,8 @@ class LimbBatch:
         closed: whether the limbs end in a spherical loop closure (else they carry
             the platform).
         revolute_groups: (offset, size) of each U or S joint among a limb's joints.
+        limbs: the limbs themselves, and their names, types, actuation flags and
+            base joint centres (g x 3 [m]), gathered once.
 
     """
 
@@ -30,6 +32,11 @@ class LimbBatch:
     actuated_column: int | None
     closed: bool
     revolute_groups: tuple[tuple[int, int], ...]
+    limbs: tuple[Limb, ...]
+    names: tuple[str, ...]
+    types: tuple[str, ...]
+    actuated: tuple[bool, ...]
+    base_points: NDArray[np.float64]
 
 
 def batch_limbs(model: pin.Model, limbs: tuple[Limb, ...]) -> tuple[LimbBatch, ...]:
@@ -47,5 +54,19 @@ def batch_limbs(model: pin.Model, limbs: tuple[Limb, ...]) -> tuple[LimbBatch, .
                 groups.append((offset, size))
             offset += size
         columns = np.array([[model.joints[j].idx_v for j in limbs[i].joint_ids] for i in indices], dtype=np.intp)
-        batches.append(LimbBatch(tuple(indices), columns, actuated, closed, tuple(groups)))
+        members = tuple(limbs[i] for i in indices)
+        batches.append(
+            LimbBatch(
+                indices=tuple(indices),
+                velocity_columns=columns,
+                actuated_column=actuated,
+                closed=closed,
+                revolute_groups=tuple(groups),
+                limbs=members,
+                names=tuple(limb.name for limb in members),
+                types=tuple(limb.type for limb in members),
+                actuated=tuple(limb.actuated for limb in members),
+                base_points=np.array([limb.base_point for limb in members]),
+            )
+        )
     return tuple(batches)
