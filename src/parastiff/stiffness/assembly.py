@@ -77,7 +77,7 @@ def scaled_condition_number(k: Matrix, characteristic_length: float) -> float:
     return _condition(np.linalg.eigvalsh(k * np.outer(s, s)))
 
 
-def _condition(eigenvalues: NDArray[np.float64]) -> float:
+def _condition(eigenvalues: NDArray[np.floating]) -> float:
     """Ratio max |lambda| / min |lambda| of a symmetric matrix's eigenvalues (inf when singular)."""
     magnitudes = np.abs(eigenvalues)
     smallest = float(magnitudes.min())
