@@ -20,6 +20,7 @@ as l * dtheta), which makes it independent of the unit of length.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -27,7 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 from .errors import InvalidInputError
 from .stiffness.assembly import scaled_condition_number
 
-Array = NDArray[np.float64]
+Array = NDArray[np.floating[Any]]
 
 NORMALISED_WRENCH: Array = np.full(6, 1.0 / np.sqrt(6.0))
 """The paper's normalised wrench [1, 1, 1, 1, 1, 1]/sqrt(6) (Figure 7b, d): 0.4082 N

@@ -55,7 +55,7 @@ def evaluate_numba(
     inv_l = 1.0 / geometry.characteristic_length
     scale = np.array([1.0, 1.0, 1.0, inv_l, inv_l, inv_l])
     tol = geometry.length_tolerance
-    out = {
+    out: dict[str, np.ndarray] = {
         "status": np.empty(n_pose, dtype=np.int8),
         "vwi": np.empty(n_pose),
         "deflection": np.empty((n_pose, 6)),

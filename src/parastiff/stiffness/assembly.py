@@ -67,7 +67,7 @@ def _rotation_scaling(characteristic_length: float) -> NDArray[np.float64]:
     return np.array([1.0, 1.0, 1.0, 1.0 / characteristic_length, 1.0 / characteristic_length, 1.0 / characteristic_length])
 
 
-def scaled_condition_number(k: Matrix, characteristic_length: float) -> float:
+def scaled_condition_number(k: NDArray[np.floating], characteristic_length: float) -> float:
     """Condition number of S K S, S = diag(1, 1, 1, 1/l, 1/l, 1/l).
 
     K mixes N/m, N and N m/rad; scaling rotations by a characteristic length l of

@@ -45,7 +45,7 @@ def run_tasks(
     """Run (design index, start, stop) tasks on the cluster; returns each design's chunk statistics."""
     distributed = _distributed()
     own = not isinstance(scheduler, distributed.Client)
-    client = distributed.Client(scheduler) if own else scheduler
+    client: Any = distributed.Client(scheduler) if own else scheduler
     try:
         threads = max(sum(client.nthreads().values()), 1)
         geoms = client.scatter(list(geometries), broadcast=True)

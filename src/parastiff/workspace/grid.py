@@ -108,7 +108,7 @@ def plane_grid(plane: str, fixed: ArrayLike, ranges: Sequence[float], steps: int
     if plane not in PLANES:
         raise InvalidInputError(f"unknown plane {plane!r}; planes: {', '.join(PLANES)}")
     r = finite_vector(ranges, 4, "range (u_min, u_max, v_min, v_max)")
-    n = [int(steps)] * 2 if np.ndim(steps) == 0 else [int(s) for s in steps]  # type: ignore[arg-type]
+    n = [int(steps)] * 2 if np.ndim(steps) == 0 else [int(s) for s in steps]  # type: ignore[arg-type, union-attr]
     if len(n) != 2 or min(n) < 2:
         raise InvalidInputError(f"steps must be one or two integers >= 2, got {steps!r}")
     if not (r[0] < r[1] and r[2] < r[3]):
