@@ -124,3 +124,28 @@ def test_atomic_write_gives_the_usual_file_mode(tmp_path):
     os.umask(mask)
     assert target.read_text() == "whole"
     assert target.stat().st_mode & 0o777 == 0o666 & ~mask
+
+
+@pytest.mark.parametrize("name", ["paper_6sps", "hexapod_6ups_hanging", "stewart_6_3"])
+def test_newton_on_pinocchio_constraints_closes_from_a_perturbed_start(all_mechs, name):
+    # The closed form is exact for the built-in limbs, so the Newton step on
+    # Pinocchio's constraint residuals and Jacobians (used for limbs the closed form
+    # does not cover) is exercised here from a start 0.05 rad/m off the solution.
+    import pinocchio as pin
+
+    from parastiff.kinematics import closure
+
+    mech = all_mechs[name]
+    cfg = mech.at(POSES[name][0])
+    rng = np.random.default_rng(3)
+    step = rng.uniform(-0.05, 0.05, mech.model.nv)
+    if mech.free_flyer_id is not None:  # the platform pose is given: keep it
+        iv = mech.model.joints[mech.free_flyer_id].idx_v
+        step[iv : iv + 6] = 0.0
+    start = pin.integrate(mech.model, cfg.q, step)
+    target = pin.SE3(cfg.pose.rotation, cfg.pose.translation)
+    solved = closure._newton_refine(mech, start, target)
+    again = parastiff.kinematics.Configuration(mech, solved, cfg.pose)
+    assert again.closure_residual() < 1e-10  # the closure tolerance
+    # the limb geometry, and so K, is that of the closed-form configuration (1e-9 relative)
+    assert np.linalg.norm(again.stiffness_matrix - cfg.stiffness_matrix) < 1e-9 * np.linalg.norm(cfg.stiffness_matrix)
