@@ -38,6 +38,9 @@ class Mechanism:
         free_flyer_id: joint index of the platform's floating joint, or None when the
             platform hangs from the end of a limb.
         limbs: the limbs, in file order.
+        data: Pinocchio data used as scratch space by :meth:`at` and by each new
+            :class:`~parastiff.Configuration` (which copies what it needs out of it):
+            a Mechanism is not thread-safe; use one per thread.
 
     """
 
