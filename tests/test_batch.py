@@ -11,6 +11,7 @@ import pytest
 import parastiff
 from parastiff.batch import BatchGeometry, analyze_many, status
 from parastiff.errors import InvalidInputError, UnreachablePoseError
+from parastiff.kinematics.mechanism import POSE_COORDINATES
 
 from .conftest import require_module
 
@@ -31,9 +32,9 @@ def random_poses(mech: parastiff.Mechanism, n: int, seed: int) -> np.ndarray:
 
 
 def single(mech: parastiff.Mechanism, pose: np.ndarray, wrench):
-    if mech.mobility < 6:
-        return mech.at(dict(zip(("roll", "pitch", "yaw"), pose[3:], strict=True)))
-    return mech.at(pose)
+    # as analyze_many's default: the first 6 - mobility coordinates are solved, the others given
+    solved = 6 - mech.mobility
+    return mech.at(dict(zip(POSE_COORDINATES[solved:], pose[solved:], strict=True)))
 
 
 def rel(a: np.ndarray, b: np.ndarray) -> float:

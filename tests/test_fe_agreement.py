@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import parastiff
+from parastiff.kinematics.mechanism import POSE_COORDINATES
 from parastiff.paper import TABLE2
 from parastiff.stiffness import analyze_limb_sets
 
@@ -44,13 +45,27 @@ def test_paper_poses_agree(fe, paper_mech, case, variant):
 
 
 def _random_poses(mech, rng, count):
+    """``count`` reachable random poses near home (at most 20 draws each).
+
+    For fewer than 6 DOF the first 6 - mobility coordinates are left to be solved;
+    a draw whose solved coordinates cannot keep the fixed-length limbs' lengths
+    is unreachable and drawn again.
+    """
     home = mech.home_pose.as_vector()
-    for _ in range(count):
-        if mech.at(mech.home_pose).mobility == 6:
-            yield home + np.concatenate([rng.uniform(-0.03, 0.03, 3), rng.uniform(-0.2, 0.2, 3)])
-        else:  # a spherical mechanism: give the orientation only
-            roll, pitch, yaw = home[3:] + rng.uniform(-0.2, 0.2, 3)
-            yield {"roll": roll, "pitch": pitch, "yaw": yaw}
+    solved = 6 - mech.mobility
+    found = 0
+    for _ in range(20 * count):
+        pose = home + np.concatenate([rng.uniform(-0.03, 0.03, 3), rng.uniform(-0.2, 0.2, 3)])
+        request = pose if solved == 0 else dict(zip(POSE_COORDINATES[solved:], pose[solved:], strict=True))
+        try:
+            mech.at(request)
+        except parastiff.UnreachablePoseError:
+            continue
+        yield request
+        found += 1
+        if found == count:
+            return
+    raise AssertionError(f"fewer than {count} reachable poses drawn for {mech.name}")
 
 
 @pytest.mark.parametrize("path", MODELS, ids=lambda p: p.stem)

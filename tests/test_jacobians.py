@@ -39,7 +39,8 @@ def test_limb_jacobian_matches_finite_differences(all_mechs, name):
             assert np.abs(jac[3:, k] - w).max() < 1e-8
 
 
-@pytest.mark.parametrize("name", [n for n in POSES if n != "spherical_3ups_3us"])
+# Full poses moved by D: only for 6-DOF mechanisms (D elongates fixed-length limbs, whose pose then is inconsistent)
+@pytest.mark.parametrize("name", [n for n in POSES if n not in ("spherical_3ups_3us", "mixed_5ups_1us")])
 def test_deflection_gives_leg_elongations_c_f(all_mechs, name):
     # Move the pose by +D and -D: each leg lengthens by C_i f_i to first order, and
     # the central difference cancels the second-order term, leaving ~|D|^2 relative

@@ -54,6 +54,7 @@ def test_limb_types_and_layouts(all_mechs):
     assert [l.type for l in all_mechs["paper_6sps"].limbs] == ["SPS"] * 6
     assert [l.type for l in all_mechs["hexapod_6ups"].limbs] == ["UPS"] * 6
     assert [l.type for l in all_mechs["spherical_3ups_3us"].limbs] == ["US", "UPS"] * 3
+    assert [l.type for l in all_mechs["mixed_5ups_1us"].limbs] == ["UPS"] * 5 + ["US"]
     assert all_mechs["hexapod_6ups"].layout == "floating"
     assert all_mechs["hexapod_6ups_hanging"].layout == "hanging"
     assert all_mechs["hexapod_6ups_hanging"].limbs[0].carries_platform
@@ -95,7 +96,7 @@ def test_too_few_coordinates_for_six_dof(all_mechs):
         all_mechs["paper_6sps"].at({"roll": 0.1})
 
 
-@pytest.mark.parametrize("name", ["paper_6sps", "hexapod_6ups_hanging", "stewart_6_3", "spherical_3ups_3us"])
+@pytest.mark.parametrize("name", ["paper_6sps", "hexapod_6ups_hanging", "stewart_6_3", "spherical_3ups_3us", "mixed_5ups_1us"])
 def test_forward_kinematics_inverts_the_inverse(all_mechs, name):
     mech = all_mechs[name]
     pose = POSES[name][0]

@@ -16,6 +16,7 @@ EXPECTED_MOBILITY = {
     "stewart_6_3": 6,
     "stewart_3_3": 6,
     "spherical_3ups_3us": 3,
+    "mixed_5ups_1us": 5,
 }
 
 
