@@ -34,14 +34,19 @@ def solve_at_pose(mech: Mechanism, values: NDArray[np.float64], given: NDArray[n
         values = _complete_pose(mech, values, given)
     pose = Pose.from_vector(values)
     rotation, position = pose.rotation, pose.translation
-    _check_limb_lengths(mech, rotation, position, full_pose_given=bool(given.all()))
-    q = _closed_form_start(mech, rotation, position)
-    if _closed_form_residual(mech, q, rotation, position) >= 0.01 * CLOSURE_TOLERANCE:
+    targets = platform_points(mech, rotation, position)
+    legs = targets - mech.closed_form.base_points
+    lengths = np.linalg.norm(legs, axis=1)
+    _check_limb_lengths(mech, lengths, full_pose_given=bool(given.all()))
+    q = _closed_form_start(mech, rotation, position, legs, lengths)
+    if _closed_form_residual(mech, q, rotation, position, targets) >= 0.01 * CLOSURE_TOLERANCE:
         q = _newton_refine(mech, q, pin.SE3(rotation, position))
     return Configuration(mech, q, pose)
 
 
-def _closed_form_residual(mech: Mechanism, q: NDArray[np.float64], rotation: NDArray[np.float64], position: NDArray[np.float64]) -> float:
+def _closed_form_residual(
+    mech: Mechanism, q: NDArray[np.float64], rotation: NDArray[np.float64], position: NDArray[np.float64], targets: NDArray[np.float64]
+) -> float:
     """Largest gap [m] between each limb's platform joint centre and where the platform wants it.
 
     For a floating platform this is every closure's residual (the platform frame is
@@ -50,7 +55,7 @@ def _closed_form_residual(mech: Mechanism, q: NDArray[np.float64], rotation: NDA
     model, data = mech.model, mech.data
     pin.framesForwardKinematics(model, data, q)
     reached = np.array([data.oMf[limb.end_frame_id].translation for limb in mech.limbs])
-    gap = float(np.abs(reached - platform_points(mech, rotation, position)).max())
+    gap = float(np.abs(reached - targets).max())
     if mech.free_flyer_id is None:
         placed = data.oMf[mech.platform_frame_id]
         gap = max(gap, float(np.abs(placed.translation - position).max()), float(np.abs(placed.rotation - rotation).max()))
@@ -62,8 +67,8 @@ def platform_points(mech: Mechanism, rotation: NDArray[np.float64], position: ND
     return position + mech.closed_form_local_points @ rotation.T
 
 
-def _check_limb_lengths(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64], full_pose_given: bool) -> None:
-    lengths = np.linalg.norm(platform_points(mech, rotation, position) - mech.closed_form.base_points, axis=1)
+def _check_limb_lengths(mech: Mechanism, lengths: NDArray[np.float64], full_pose_given: bool) -> None:
+    """Raise when a leg length |A_i B_i| [m] leaves its stroke or its fixed length."""
     for limb, length, stroke in zip(mech.limbs, lengths, mech.strokes, strict=True):
         if stroke is None:
             if abs(length - limb.home_length) > LENGTH_TOLERANCE:
@@ -114,8 +119,13 @@ def _complete_pose(mech: Mechanism, values: NDArray[np.float64], given: NDArray[
     return x
 
 
-def _closed_form_start(mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Joint coordinates from the closed form of every limb (the platform's floating joint set directly)."""
+def _closed_form_start(
+    mech: Mechanism, rotation: NDArray[np.float64], position: NDArray[np.float64], legs: NDArray[np.float64], lengths: NDArray[np.float64]
+) -> NDArray[np.float64]:
+    """Joint coordinates from the closed form of every limb (the platform's floating joint set directly).
+
+    ``legs`` are the vectors A_i -> B_i wanted (n x 3) [m], ``lengths`` their norms.
+    """
     model = mech.model
     q = pin.neutral(model)
     if mech.free_flyer_id is not None:
@@ -124,9 +134,7 @@ def _closed_form_start(mech: Mechanism, rotation: NDArray[np.float64], position:
         o_m_joint = pin.SE3(rotation, position) * frame.placement.inverse()
         q[model.joints[ff].idx_q : model.joints[ff].idx_q + 7] = pin.SE3ToXYZQUAT(model.jointPlacements[ff].inverse() * o_m_joint)
     start = mech.closed_form
-    need = platform_points(mech, rotation, position) - start.base_points
-    lengths = np.linalg.norm(need, axis=1)
-    t1, t2, ok = start.solver.solve(need / lengths[:, None])
+    t1, t2, ok = start.solver.solve(legs / lengths[:, None])
     q[start.q_index1[ok]] = t1[ok]
     q[start.q_index2[ok]] = t2[ok]
     slides = start.q_index_prismatic >= 0
