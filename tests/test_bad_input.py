@@ -73,8 +73,18 @@ def test_loops_that_cannot_be_assembled_are_refused_with_every_gap(all_mechs):
     assert match is not None
     x, y, z = (float(v) for v in match.group(2).split())
     text = text[: match.start(2)] + f"{x} {y} {z + 1.0}" + text[match.end(2) :]
-    with pytest.raises(parastiff.AssemblyError, match=r"cannot be assembled .*us1"):
+    with pytest.raises(parastiff.AssemblyError) as refused:
         load_mechanism_from_string(text)
+    # The message lists every closure in file order with its gap where the iteration starts: us1_s is
+    # 1 m open (its point moved by exactly 1 m along z from where it met its partner), every other one
+    # is closed. Where a Newton iteration that does not converge ends differs between CPUs, so the
+    # message leaves it out; this assertion is the whole list, which is the same on every machine.
+    message = str(refused.value)
+    listed = re.search(r"closure gaps \[m or rad\] at the assembly configuration: ([^)]*)\)", message)
+    assert listed is not None, message
+    assert listed.group(1) == "us1_s 1; ups1_s closed; us2_s closed; ups2_s closed; us3_s closed; ups3_s closed"
+    assert "100 Newton steps did not close them" in message
+    assert set(refused.value.gaps) == {"us1_s", "ups1_s", "us2_s", "ups2_s", "us3_s", "ups3_s"}
 
 
 def test_limb_that_is_neither_us_nor_ups(ups_text):

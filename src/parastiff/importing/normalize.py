@@ -32,7 +32,7 @@ from ..modelfile.spec import LENGTH_UNITS, ClosureSpec, Point
 from ..modelfile.xml_extension import EXTENSION_TAGS
 from ..spatial import matrix_to_rpy
 from ..validation import listed, quoted
-from .assembly import assemble
+from .assembly import ASSEMBLY_ITERATIONS, assemble
 from .urdf_tree import (
     add_platform,
     bake_joint_values,
@@ -97,16 +97,16 @@ def normalize(robot: Element, extension: ModelExtension, source: str) -> Normali
         if not solved.converged and floating:
             solved = assemble(model, constraint_models, start)
         if not solved.converged:
+            # Every closure in file order with its gap where the iteration started: those numbers are the file's,
+            # the same on every machine. Where a Newton iteration that did not converge ended depends on the last
+            # digits of its arithmetic, which differ between CPUs, so it stays out of the message (the error's
+            # ``gaps`` holds it as data).
             after = _gaps(model, constraint_models, solved.q)
-            entries = [
-                f"{name[:40]} {gaps[name]:.3g} -> {after[name]:.3g}"
-                for name in sorted(gaps, key=lambda n: -after[n])  # the widest first; AssemblyError.gaps holds them all
-                if gaps[name] > GAP_TOLERANCE or after[name] > GAP_TOLERANCE
-            ]
-            shown = "; ".join(entries[:2]) + (f"; and {len(entries) - 2} more" if len(entries) > 2 else "")
+            entries = [f"{name[:40]} {_gap_text(gaps[name])}" for name in gaps]
             raise AssemblyError(
-                f"{source}: the loops cannot be assembled (closure gaps [m or rad] from the assembly configuration -> after "
-                f"{solved.iterations} Newton steps: {shown}); check the closures' links and points, or give joint values in [assembly]",
+                f"{source}: the loops cannot be assembled: {ASSEMBLY_ITERATIONS} Newton steps did not close them "
+                f"(closure gaps [m or rad] at the assembly configuration: {'; '.join(entries)}); "
+                "check the closures' links and points, or give joint values in [assembly]",
                 gaps=after,
             )
         q = solved.q
@@ -202,6 +202,11 @@ def _gaps(model: pin.Model, constraint_models: object, q: np.ndarray) -> dict[st
     angles = closure_angles(model, data, constraint_models, q)
     names = [cm.name for cm in constraint_models]  # type: ignore[attr-defined]
     return {name: float(max(d, a)) for name, d, a in zip(names, distances, angles, strict=True)}
+
+
+def _gap_text(gap: float) -> str:
+    """A closure's gap as the message prints it: ``closed`` below the tolerance (where only rounding is left), else 4 digits."""
+    return "closed" if gap <= GAP_TOLERANCE else f"{gap:.4g}"
 
 
 def _joint_values(model: pin.Model, q: np.ndarray) -> dict[str, np.ndarray]:
