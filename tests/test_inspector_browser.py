@@ -473,35 +473,38 @@ CHANGED = 40  # 8-bit: a pixel counts as changed when a channel differs by more 
 MOVED = 4000  # [px] a swing of +-1 amplitude (+-15 mm at the platform joints) changed ~14000 pixels of the canvas here
 FROZEN = 10  # [px] two pictures of a still scene (0 measured: the same placements drawn the same way)
 SHOWN_PERIOD = 4.0  # [s] one period, as typed into the page (slowed down from milliseconds)
-WINDOW_PHASE = 0.05  # [period] the picture is taken within this much after the phase asked for: |sin| >= 0.95 at a quarter
 PLAYER = "window.inspector.modePlayer"
-# The scene's canvas as drawn at the phase reached: Meshcat renders and reads its canvas in the same
-# task as the phase is read (a WebDriver screenshot takes 0.5-3 s here, the page drawing ~10 frames/s).
+# The scene's canvas as drawn at a phase: the player is held at that phase (its test hook, seek) and the
+# canvas is read in the browser frame after the one that drew it. Stepping by frames keeps the test off
+# wall-clock playback: while a mode plays on the wall clock, software WebGL draws the 1400 x 1000 canvas
+# at every frame and a WebDriver click waits 10-18 s for the renderer here.
 CAPTURE = f"""
-const [start, width, done] = arguments;
+const [phase, done] = arguments;
+const player = {PLAYER};
+const drawnBefore = player.ticks;
+if (phase !== null) player.seek(phase);
 const check = () => {{
-  const p = {PLAYER}.phase;
-  if (start === null || (p !== null && p >= start && p <= start + width)) done([p, window.inspector.viewer.capture_image()]);
+  if (phase === null || player.ticks > drawnBefore) done([player.phase, window.inspector.viewer.capture_image()]);
   else requestAnimationFrame(check);
 }};
-check();"""
+requestAnimationFrame(check);"""
 
 
 def changed_pixels(a: np.ndarray, b: np.ndarray) -> int:
     return int((np.abs(a - b).max(axis=2) > CHANGED).sum())
 
 
-def drawn(driver, start: float | None = None) -> tuple[np.ndarray, float | None]:
-    """(the scene's canvas [rgb], the phase it shows) once the mode playing is at ``start`` ... ``start + WINDOW_PHASE``; now when None."""
+def drawn(driver, phase: float | None = None) -> tuple[np.ndarray, float | None]:
+    """(the scene's canvas [rgb], the phase it shows) with the mode playing held at ``phase``; the scene as it is when None."""
     import base64
     import io as bytes_io
 
     from PIL import Image
 
-    driver.set_script_timeout(3 * SHOWN_PERIOD + WAIT)
-    phase, url = driver.execute_async_script(CAPTURE, start, WINDOW_PHASE)
+    driver.set_script_timeout(WAIT)
+    shown_phase, url = driver.execute_async_script(CAPTURE, phase)
     image = Image.open(bytes_io.BytesIO(base64.b64decode(url.split(",", 1)[1]))).convert("RGB")
-    return np.asarray(image).astype(int), phase
+    return np.asarray(image).astype(int), shown_phase
 
 
 def test_a_chosen_mode_swings_the_platform_until_stopped(page, tmp_path):
@@ -514,20 +517,26 @@ def test_a_chosen_mode_swings_the_platform_until_stopped(page, tmp_path):
     reference, _ = drawn(driver)
     type_into(driver, "mode-period", repr(SHOWN_PERIOD))
     driver.find_element("id", "mode-play-1").click()
+    # On the wall clock the phase advances by itself, frame after frame.
     wait_for(driver, f"return {PLAYER}.playing === 1 && {PLAYER}.ticks > 2")
+    first = driver.execute_script(f"return [{PLAYER}.ticks, {PLAYER}.phase]")
+    wait_for(driver, f"return {PLAYER}.ticks > {first[0]} && {PLAYER}.phase !== {first[1]}")
+    driver.execute_script(f"{PLAYER}.seek(0)")  # then by frames: the renderer rests between the pictures
     caption = driver.find_element("id", "mode-caption").text
     assert "mode 1" in caption and "Hz" in caption and "shape drawn x" in caption and "mm" in caption, caption  # the exaggeration
     assert f"shown in {SHOWN_PERIOD:g} s" in caption, caption
     assert "playing" in driver.find_element("id", "mode-1").get_attribute("class")
-    # Half a period apart: the platform at about +1 and -1 of its amplitude.
+    # Half a period apart: the platform at +1 and -1 of its amplitude.
     high, when_high = drawn(driver, 0.25)
     low, when_low = drawn(driver, 0.75)
+    assert (when_high, when_low) == (0.25, 0.75)
     swung, left = changed_pixels(high, low), changed_pixels(high, reference)
     print(f"changed pixels: {swung} half a period apart (phases {when_high:.3f}, {when_low:.3f}), {left} against the reference")
     assert swung >= MOVED and left >= MOVED / 2, (swung, left)
     figure(driver, high, tmp_path)
-    driver.find_element("id", "mode-stop").click()
+    driver.find_element("id", "mode-stop").click()  # stopped while held at +1 of the amplitude
     wait_for(driver, f"return {PLAYER}.playing === null")
+    driver.execute_script(f"{PLAYER}.seek(null)")  # back on the wall clock: a player still running would move the platform now
     stopped, phase = drawn(driver)
     assert phase is None
     time.sleep(SHOWN_PERIOD / 4)  # a quarter of the period: a swing would have moved the platform by its amplitude
@@ -543,19 +552,23 @@ def test_another_mode_or_a_slider_stops_the_swing(page):
     from selenium.webdriver.common.keys import Keys
 
     driver, _ = page
-    driver.find_element("id", "mode-play-2").click()
-    wait_for(driver, f"return {PLAYER}.playing === 2 && {PLAYER}.ticks > 0")
-    driver.find_element("id", "mode-3").click()  # the row itself: another mode replaces the one playing
-    wait_for(driver, f"return {PLAYER}.playing === 3 && {PLAYER}.ticks > 0")
-    assert "playing" not in driver.find_element("id", "mode-2").get_attribute("class")
-    before = count(driver)
-    driver.find_element("id", "pose-z").send_keys(Keys.ARROW_RIGHT)
-    settled(driver, before)
-    assert driver.execute_script(f"return {PLAYER}.playing") is None
-    driver.find_element("id", "mode-play-1").click()
-    wait_for(driver, f"return {PLAYER}.playing === 1")
-    driver.find_element("id", "mode-1").click()  # the row playing: a second click stops it
-    wait_for(driver, f"return {PLAYER}.playing === null")
+    driver.execute_script(f"{PLAYER}.seek(0)")  # every mode held at its first frame: the clicks do not wait on playback
+    try:
+        driver.find_element("id", "mode-play-2").click()
+        wait_for(driver, f"return {PLAYER}.playing === 2 && {PLAYER}.ticks > 0")
+        driver.find_element("id", "mode-3").click()  # the row itself: another mode replaces the one playing
+        wait_for(driver, f"return {PLAYER}.playing === 3 && {PLAYER}.ticks > 0")
+        assert "playing" not in driver.find_element("id", "mode-2").get_attribute("class")
+        before = count(driver)
+        driver.find_element("id", "pose-z").send_keys(Keys.ARROW_RIGHT)
+        settled(driver, before)
+        assert driver.execute_script(f"return {PLAYER}.playing") is None
+        driver.find_element("id", "mode-play-1").click()
+        wait_for(driver, f"return {PLAYER}.playing === 1")
+        driver.find_element("id", "mode-1").click()  # the row playing: a second click stops it
+        wait_for(driver, f"return {PLAYER}.playing === null")
+    finally:
+        driver.execute_script(f"{PLAYER}.seek(null)")
 
 
 def test_a_mode_that_rigid_legs_cannot_draw_is_refused_in_one_line(spherical_page):

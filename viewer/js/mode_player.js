@@ -32,6 +32,10 @@ export class ModePlayer {
     this.phase = null;    // fraction of the period drawn last (0 ... 1), null when stopped
     this.ticks = 0;       // browser frames drawn since play()
     this.generation = 0;  // bumped by play() and stop(): a mode answer that arrives after a stop is dropped
+    this.held = null;     // the phase seek() holds the animation at, null on the wall clock
+    this.tick = null;
+    this.pending = false;     // draws the next frame of the mode playing
+    this.pending = false; // a frame is requested
     this.listeners = [];
   }
 
@@ -56,9 +60,10 @@ export class ModePlayer {
     this.ticks = 0;
     const generation = ++this.generation, started = performance.now();
     const a = new THREE.Quaternion(), b = new THREE.Quaternion();
-    const tick = () => {
-      if (this.generation !== generation) return;
-      this.phase = (((performance.now() - started) / 1000) / data.display_period) % 1;
+    this.tick = () => {
+      if (this.generation !== generation) return;  // a frame asked for by an earlier play()
+      this.pending = false;
+      this.phase = this.held !== null ? this.held : (((performance.now() - started) / 1000) / data.display_period) % 1;
       const f = this.phase * data.frames, k = Math.floor(f) % data.frames, next = (k + 1) % data.frames, u = f - Math.floor(f);
       for (const {node, track} of this.items) {
         const object = node.object;
@@ -71,15 +76,32 @@ export class ModePlayer {
       }
       this.viewer.set_dirty();
       this.ticks += 1;
-      requestAnimationFrame(tick);
+      if (this.held === null) this.schedule();
     };
-    requestAnimationFrame(tick);
+    this.pending = false;
+    this.schedule();
     this.notify();
+  }
+
+  schedule() {
+    if (this.pending || !this.tick) return;
+    this.pending = true;
+    requestAnimationFrame(this.tick);
+  }
+
+  // Hold the animation at `phase` (a fraction of the period, 0 ... 1) and draw it at the next browser
+  // frame; null goes back to the wall clock. While held, nothing is drawn until the next seek: the
+  // browser tests step a mode by frames this way instead of waiting on playback in software WebGL.
+  seek(phase) {
+    this.held = phase === null ? null : ((Number(phase) % 1) + 1) % 1;
+    if (this.data) this.schedule();
   }
 
   // Stop and put the reference back; false when nothing was playing.
   stop() {
     this.generation += 1;
+    this.tick = null;
+    this.pending = false;
     if (!this.data) return false;
     this.restore();
     this.data = null;
