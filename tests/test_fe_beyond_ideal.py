@@ -8,6 +8,8 @@ from parastiff.paper import TABLE2
 
 from .conftest import require_module
 
+pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
+
 AGREE = 1e-9  # same linear problem in both models: rounding only (see test_fe_agreement)
 
 

@@ -10,6 +10,8 @@ from parastiff.cli.main import main
 
 from .conftest import require_module
 
+pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
+
 
 @pytest.fixture(autouse=True)
 def _fe():

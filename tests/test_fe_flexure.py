@@ -12,6 +12,8 @@ from parastiff.stiffness.legs import JointCompliance, LegModel, Segment, Spring
 
 from .conftest import require_module
 
+pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
+
 STEEL, STEEL_G = 2.1e11, 8.0e10
 AGREEMENT = 1e-9
 """The FE model holds the analytic model's assumptions exactly (rigid platform, the same springs): rounding only."""

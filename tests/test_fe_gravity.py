@@ -14,6 +14,8 @@ from parastiff.payload import Payload
 from tests.cases import EXPECTED_MOBILITY, POSES
 from tests.statics_by_hand import symmetric_home_statics
 
+pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
+
 pytest.importorskip("openseespy.opensees")
 
 PAYLOAD = Payload(12.0, np.array([0.02, -0.01, 0.05]), np.diag([0.2, 0.3, 0.4]))

@@ -14,6 +14,8 @@ from parastiff.payload import Payload
 
 from . import modal_cases
 
+pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
+
 pytest.importorskip("openseespy.opensees")
 
 NAMES = ["paper_6sps", "hexapod_6ups", "hexapod_6ups_hanging", "spherical_3ups_3us", "mixed_5ups_1us", "machining_hexapod"]

@@ -12,6 +12,8 @@ from parastiff.cli.main import main
 from parastiff.fe.nonlinear import PLATFORM_STIFFNESS_RATIO, compare_nonlinear
 from tests.cases import EXPECTED_MOBILITY
 
+pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
+
 pytest.importorskip("openseespy.opensees")
 
 WRENCH = np.array([2e4, -1e4, -5e4, 800.0, 1500.0, -600.0])

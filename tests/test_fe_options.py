@@ -11,6 +11,8 @@ from parastiff import InvalidInputError, OptionalDependencyError
 from parastiff.fe import FEOptions, FramePlatform, ShellPlatform, relative_errors
 from parastiff.fe.engine import opensees
 
+pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
+
 
 def test_options_reject_bad_values():
     with pytest.raises(InvalidInputError, match="beam, truss"):

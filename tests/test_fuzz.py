@@ -18,6 +18,7 @@ ROOT = Path(__file__).resolve().parents[1]
 MODELS = ROOT / "models"
 
 
+@pytest.mark.slow  # the fuzz run: 200 cases, each in its own process
 def test_two_hundred_mutated_models_give_no_crash_hang_signal_or_long_message(tmp_path):
     # each case in its own process (fork, 20 s, 2 GiB); a sample through the command line too
     env = {**os.environ, "TMPDIR": str(tmp_path), "PYTHONPATH": str(ROOT / "src")}

@@ -24,6 +24,8 @@ import pytest
 from .conftest import require_module, require_program
 from .inspector_process import InspectorProcess
 
+pytestmark = pytest.mark.slow  # Chromium: slow by nature, outside the daily loop (-m 'not slow')
+
 WINDOW = (1400, 1000)  # [px]
 MARGIN = 100  # 8-bit channel margin of a pixel class
 PRESENT = 2000  # [px] the limbs of one sign cover 5000+ pixels of the scene pane here
@@ -489,6 +491,20 @@ const check = () => {{
 }};
 requestAnimationFrame(check);"""
 
+# Three frames drawn on the wall clock after the mode started, each at a later phase; then held at 0.
+WALL_CLOCK = f"""
+const done = arguments[0];
+const player = {PLAYER};
+const phases = [];
+const check = () => {{
+  if (player.playing === 1 && player.ticks > 0 && (phases.length === 0 || player.phase !== phases[phases.length - 1])) {{
+    phases.push(player.phase);
+  }}
+  if (phases.length === 3) {{ player.seek(0); done(phases); }}
+  else requestAnimationFrame(check);
+}};
+requestAnimationFrame(check);"""
+
 
 def changed_pixels(a: np.ndarray, b: np.ndarray) -> int:
     return int((np.abs(a - b).max(axis=2) > CHANGED).sum())
@@ -517,11 +533,11 @@ def test_a_chosen_mode_swings_the_platform_until_stopped(page, tmp_path):
     reference, _ = drawn(driver)
     type_into(driver, "mode-period", repr(SHOWN_PERIOD))
     driver.find_element("id", "mode-play-1").click()
-    # On the wall clock the phase advances by itself, frame after frame.
-    wait_for(driver, f"return {PLAYER}.playing === 1 && {PLAYER}.ticks > 2")
-    first = driver.execute_script(f"return [{PLAYER}.ticks, {PLAYER}.phase]")
-    wait_for(driver, f"return {PLAYER}.ticks > {first[0]} && {PLAYER}.phase !== {first[1]}")
-    driver.execute_script(f"{PLAYER}.seek(0)")  # then by frames: the renderer rests between the pictures
+    # On the wall clock the phase advances by itself, frame after frame; then the player is held at
+    # phase 0 in the same script (one WebDriver round trip while the renderer is busy).
+    driver.set_script_timeout(WAIT)
+    phases = driver.execute_async_script(WALL_CLOCK)
+    assert len(set(phases)) == 3 and all(0 <= p < 1 for p in phases), phases
     caption = driver.find_element("id", "mode-caption").text
     assert "mode 1" in caption and "Hz" in caption and "shape drawn x" in caption and "mm" in caption, caption  # the exaggeration
     assert f"shown in {SHOWN_PERIOD:g} s" in caption, caption

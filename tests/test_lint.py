@@ -25,6 +25,7 @@ def test_ruff_is_clean():
     assert out.returncode == 0, out.stdout[-3000:]
 
 
+@pytest.mark.slow  # mypy: 20+ s with a cold cache
 def test_mypy_is_clean():
     out = subprocess.run([_tool("mypy"), "src/parastiff"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stdout[-3000:]

@@ -7,7 +7,11 @@ import sys
 import zipfile
 from pathlib import Path
 
+import pytest
+
 from . import reference
+
+pytestmark = pytest.mark.slow  # the wheel build: slow by nature, outside the daily loop (-m 'not slow')
 
 ROOT = Path(__file__).resolve().parents[1]
 

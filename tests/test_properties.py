@@ -137,6 +137,7 @@ def test_k_is_symmetric_positive_definite_and_balances_energy_and_forces(design,
     assert np.max(np.abs(total - w)) <= BALANCE * float(np.max(np.abs(w))) * 10
 
 
+@pytest.mark.slow  # a long property run (the first property stays in the daily loop)
 @given(designs(), st.lists(offsets, min_size=1, max_size=4), wrenches)
 def test_the_batch_gives_the_single_pose_results(design, offset_list, wrench):
     mech = mechanism(design)
@@ -152,6 +153,7 @@ def test_the_batch_gives_the_single_pose_results(design, offset_list, wrench):
         assert relative(batch.forces[i], single.limb_forces) < BATCH
 
 
+@pytest.mark.slow  # a long property run (the first property stays in the daily loop)
 @given(designs(), offsets, st.sampled_from([0.5, 2.0, 5.0]))
 def test_k_blocks_scale_as_s_to_the_minus_one_zero_and_one_with_the_lengths(design, offset, s):
     # lengths x s, the same section and modulus: k_i = E A / L scales as 1/s, the moment arm of $_i as s,
@@ -166,6 +168,7 @@ def test_k_blocks_scale_as_s_to_the_minus_one_zero_and_one_with_the_lengths(desi
     assert relative(ks, k * factor) < SCALED
 
 
+@pytest.mark.slow  # a long property run (the first property stays in the daily loop)
 @given(designs(), offsets, st.tuples(*[st.floats(-1.0, 1.0)] * 3, *[st.floats(-np.pi, np.pi)] * 3))
 def test_moving_the_whole_base_rigidly_moves_nothing_in_k_seen_from_the_moved_base(design, offset, motion):
     mech = mechanism(design)

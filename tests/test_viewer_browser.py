@@ -28,6 +28,8 @@ import pytest
 
 from .conftest import require_module, require_program
 
+pytestmark = pytest.mark.slow  # Chromium: slow by nature, outside the daily loop (-m 'not slow')
+
 POSE = [0.0, 0.0, 0.43, math.pi / 9, math.pi / 9, 0.0]
 WRENCH = [1.0, 1.0, -1.0, 1.0, 1.0, 1.0]
 WINDOW = (1000, 750)  # [px]

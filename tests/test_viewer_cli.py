@@ -28,7 +28,9 @@ from .conftest import require_module
 
 POSE = "0,0,0.43,pi/9,pi/9,0"
 WRENCH = "1,1,-1,1,1,1"
-STOP_TIMEOUT = 15.0  # [s] SIGTERM grace (5 s) plus a loaded machine
+STOP_TIMEOUT = (
+    60.0  # [s] a bound on a hang, not a speed: SIGTERM grace (5 s) plus a machine loaded by parallel suites (15 s was passed once)
+)
 PID_LINE = re.compile(r"Meshcat server pid (\d+)")
 LISTEN = "0A"  # TCP state "listening" in /proc/net/tcp and tcp6
 

@@ -103,6 +103,7 @@ def test_sweep_reduces_like_a_direct_evaluation(grid, geometries):
     assert results[1].mean_vwi / results[0].mean_vwi == pytest.approx(1.44, rel=1e-12)
 
 
+@pytest.mark.slow  # a Dask cluster
 def test_dask_cluster_gives_the_local_result(grid, geometries):
     require_module("distributed", "pip install parastiff[distributed]")
     from distributed import LocalCluster
@@ -118,6 +119,7 @@ def test_dask_cluster_gives_the_local_result(grid, geometries):
         np.testing.assert_array_equal(a.worst_pose, b.worst_pose)
 
 
+@pytest.mark.slow  # a Dask cluster of processes, a worker killed
 def test_a_worker_killed_mid_sweep_changes_nothing(tmp_path):
     # Two trials of benchmarks/dask_worker_loss.py (its default, 10 trials, is the full check):
     # 2 worker processes, SIGKILL to one after the first and second finished task, 4e5 poses in 16 tasks.
@@ -140,6 +142,7 @@ def unused_port() -> int:
         return int(s.getsockname()[1])
 
 
+@pytest.mark.slow  # Dask's connect timeout
 def test_an_unreachable_scheduler_is_one_line_after_the_connect_timeout(grid, geometries, monkeypatch):
     require_module("distributed", "pip install parastiff[distributed]")
     from parastiff.workspace import distributed as runner
@@ -153,6 +156,7 @@ def test_an_unreachable_scheduler_is_one_line_after_the_connect_timeout(grid, ge
     assert "\n" not in str(info.value)
 
 
+@pytest.mark.slow  # a Dask cluster
 def test_a_cluster_without_workers_fails_in_one_line(grid, geometries, monkeypatch):
     require_module("distributed", "pip install parastiff[distributed]")
     from distributed import LocalCluster
@@ -179,6 +183,7 @@ def test_sweep_and_distributed_share_tasks_without_importing_each_other():
     assert "distributed" not in imported("sweep", True)  # dask is optional: imported only when a scheduler is given
 
 
+@pytest.mark.slow  # Dask's connect timeout
 def test_a_scheduler_address_that_never_answers_in_dasks_protocol_fails_in_one_line(monkeypatch):
     # An HTTP server on loopback accepts the TCP connection and never speaks Dask's protocol:
     # the connection must give up at the deadline (timeout + grace, here 1 s + 1 s) with a
