@@ -4,6 +4,18 @@ A test that needs an optional part (OpenSeesPy, Chromium, Dask...) calls
 ``require(...)``: on a developer's machine without it the test is skipped with
 the reason; under CI (``CI`` set in the environment) it fails instead, because CI
 installs everything and a skip there would hide a missing install step.
+
+The suite passes on every machine (CONTRIBUTING.md): CPUs differ (AVX2 or AVX-512,
+OpenBLAS core types), so the last digits of a computation differ between them. Where it
+bites here:
+- an iteration that does not converge ends somewhere else on another CPU: assert what the
+  input fixes (tests/test_bad_input.py, the loops that cannot be assembled), never the iterate;
+- a symmetric model's legs, a symmetric grid's worst points, a symmetric pose's repeated
+  frequencies tie to a few ulp: the code breaks ties by file or grid order or by the
+  coordinate axes, and the tests assert that rule, never LAPACK's pick;
+- numba kernels compiled for one CPU, or loaded from the cache, may differ in the last
+  digit from another process's: compare across processes with a stated tolerance, not ==;
+- hypothesis runs derandomized (tests/test_properties.py): the same examples everywhere.
 """
 
 from __future__ import annotations

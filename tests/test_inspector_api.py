@@ -210,7 +210,10 @@ def test_map_matches_the_batch_path(server, paper_mech):
     expected = vwi_map(paper_mech, "xy", [-0.1, 0.1, -0.08, 0.08], (21, 17), WRENCH, fixed=pose)
     vwi = np.array([[np.nan if v is None else v for v in row] for row in answer["vwi"]])
     assert vwi.shape == (17, 21) and answer["u_name"] == "x" and answer["v_name"] == "y"
-    np.testing.assert_array_equal(vwi, expected.vwi)  # the same call: identical numbers
+    # The same call in another process: the server's numba kernels may come from the cache or be compiled
+    # anew for its CPU, and a compiled kernel may differ from a cached one in the last digit (1 ulp seen):
+    # 1e-12 relative, NaN where the map is NaN.
+    np.testing.assert_allclose(vwi, expected.vwi, rtol=1e-12, atol=0)
     assert answer["pose_status"] == expected.status.tolist()
 
 

@@ -121,7 +121,9 @@ def test_rotations_about_fixed_axes_equal_pinocchio_exp3():
     angles[:5] = [0.0, 1e-9, -1e-12, np.pi, -np.pi]
     ours = FixedAxes.of(axes).rotations(angles)
     theirs = np.array([pin.exp3(axis * angle) for axis, angle in zip(axes, angles, strict=True)])
-    assert np.abs(ours - theirs).max() < 1e-15
+    # numpy's sin/cos against the C library's in pin.exp3: 5.6e-16 here; numpy's SIMD kernels on
+    # AVX-512 are accurate to a few ulp (4e-15 is ~20 ulp on entries of size 1)
+    assert np.abs(ours - theirs).max() < 4e-15
 
 
 ROUNDING = 1e-12

@@ -188,3 +188,27 @@ def test_the_batch_marks_unreachable_poses_and_refuses_a_hanging_platform() -> N
     assert batch.status.tolist() == [0, 1] and np.isfinite(batch.first[0]) and np.isnan(batch.first[1])
     with pytest.raises(InvalidInputError, match="hangs from a limb"):
         parastiff.load("hexapod_6ups_hanging").frequencies_many([[0.0, 0.0, 0.43, 0, 0, 0]])
+
+
+@pytest.mark.parametrize("name", ["hexapod_6ups", "stewart_3_3"])
+def test_repeated_frequencies_get_the_same_shapes_whatever_basis_lapack_returns(name: str) -> None:
+    # At the symmetric home pose modes 1-2 and 5-6 come in pairs (omega^2 equal to ~1e-15); LAPACK's
+    # basis of such a plane follows the last digits of its arithmetic, which differ between CPUs.
+    # The shapes reported are the coordinate axes' projections: any rotation of a pair's basis gives
+    # them back to rounding (1e-12 of the largest entry: a 6 x 6 Gram-Schmidt), the names exactly.
+    from parastiff.stiffness.modal import canonical_repeated_modes, generalized_modes
+
+    modal = parastiff.load(name).home().modes().modal
+    values, shapes = generalized_modes(modal.stiffness, modal.mass)
+    assert abs(values[1] - values[0]) <= 1e-12 * values[1] and abs(values[5] - values[4]) <= 1e-12 * values[5]
+    for angle in (0.3, 2.0, -1.1):
+        c, s = np.cos(angle), np.sin(angle)
+        turn = np.eye(6)
+        turn[0:2, 0:2] = turn[4:6, 4:6] = [[c, -s], [s, c]]
+        turned = canonical_repeated_modes(values, shapes @ turn, modal.mass)
+        assert np.abs(turned - shapes).max() <= 1e-12 * np.abs(shapes).max()
+    assert modal.dominant_motions[:2] == ("x translation", "y translation")
+    assert np.abs(shapes.T @ modal.mass @ shapes - np.eye(6)).max() < 1e-12  # still M-orthonormal
+    assert np.abs(shapes.T @ modal.stiffness @ shapes - np.diag(values)).max() < 1e-12 * values.max()  # still modes
+    batch = canonical_repeated_modes(np.stack([values, values]), np.stack([shapes @ turn, shapes]), modal.mass)
+    assert np.abs(batch - shapes).max() <= 1e-12 * np.abs(shapes).max()  # the same for a stack of configurations

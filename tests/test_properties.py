@@ -9,7 +9,6 @@ minute either way.
 
 from __future__ import annotations
 
-import os
 import warnings
 from functools import lru_cache
 
@@ -29,8 +28,9 @@ PHASES = (Phase.explicit, Phase.reuse, Phase.generate)  # no shrinking: a failur
 settings.register_profile(
     "ci", derandomize=True, max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow], phases=PHASES
 )
-settings.register_profile("dev", max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow], phases=PHASES)
-settings.load_profile("ci" if os.environ.get("CI") else "dev")
+# One derandomized profile everywhere: the examples drawn follow the test's name, not the run, so every
+# machine and every run checks the same designs (a failure found once is found again, on any machine).
+settings.load_profile("ci")
 
 SYMMETRY = 1e-12
 """Relative asymmetry of K allowed: K = J^T diag(k) J is symmetric up to rounding."""

@@ -18,6 +18,8 @@ from parastiff.builtin import builtin_models, xacro_dir
 from parastiff.errors import ClusterError, InvalidInputError, ModelFormatError
 from parastiff.workspace import WorkspaceGrid, design_geometry, design_grid, sweep_designs
 from parastiff.workspace.designs import declared_arguments
+from parastiff.workspace.extremes import first_extreme
+from parastiff.workspace.tasks import chunk_stats
 
 from .conftest import require_module
 
@@ -35,6 +37,21 @@ def grid(paper_mech):
 @pytest.fixture(scope="module")
 def geometries():
     return [design_geometry(d) for d in DESIGNS]
+
+
+def test_the_worst_pose_is_the_same_with_either_backend(grid, geometries):
+    # The numba and numpy kernels sum in different orders, so a symmetric pair of worst poses is
+    # ordered differently by their last digits; the pose reported is the first of the tied ones.
+    stats = [chunk_stats(geometries[0], grid, 0, grid.size, np.array([0, 0, -1.0, 0, 0, 0]), backend=b) for b in ("numpy", "numba")]
+    assert stats[0].worst_index == stats[1].worst_index
+    assert stats[0].worst == pytest.approx(stats[1].worst, rel=1e-12)  # two summation orders of one K
+
+
+def test_first_extreme_takes_the_first_of_tied_values():
+    assert first_extreme([3.0, 1.0 + 1e-15, 2.0, 1.0]) == 1  # 1e-15 apart: tied, the first wins
+    assert first_extreme([3.0, 1.0 + 1e-9, 2.0, 1.0]) == 3  # 1e-9 apart: a real difference
+    assert first_extreme([np.nan, 5.0, 5.0 * (1 - 1e-14)], largest=True) == 1
+    assert first_extreme([np.nan, np.inf]) == -1
 
 
 def test_design_grid_expands_aliases():
@@ -98,7 +115,8 @@ def test_sweep_reduces_like_a_direct_evaluation(grid, geometries):
         assert r.reachable_fraction == pytest.approx(ok.mean(), abs=0)
         assert r.worst_vwi == pytest.approx(direct.vwi[ok].min(), rel=1e-12)
         assert r.mean_vwi == pytest.approx(direct.vwi[ok].mean(), rel=1e-12)
-        np.testing.assert_allclose(r.worst_pose, grid.poses()[np.flatnonzero(ok)[np.argmin(direct.vwi[ok])]])
+        # the mirror-symmetric grid's worst points come in pairs equal to a few ulp: the first in grid order
+        np.testing.assert_allclose(r.worst_pose, grid.poses()[first_extreme(np.where(ok, direct.vwi, np.nan))])
     # rod area scales every limb stiffness: VWI grows as d^2, (0.06/0.05)^2 = 1.44
     assert results[1].mean_vwi / results[0].mean_vwi == pytest.approx(1.44, rel=1e-12)
 

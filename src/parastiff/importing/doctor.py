@@ -301,8 +301,9 @@ def _leg_findings(leg: LegChain) -> list[Finding]:
 
 def suggested_tolerance(miss: float) -> float:
     """An axis tolerance [m] with a margin over a measured miss: twice it, rounded up to one digit."""
-    exponent = np.floor(np.log10(2.0 * miss))
-    return float(np.ceil(2.0 * miss / 10**exponent) * 10**exponent)
+    doubled = float(f"{2.0 * miss:.12g}")  # a round miss (5e-5) measured a few ulp either side suggests one tolerance
+    exponent = np.floor(np.log10(doubled))
+    return float(np.ceil(round(doubled / 10**exponent, 9)) * 10**exponent)
 
 
 def _extension_findings(model: pin.Model, extension: object) -> list[Finding]:

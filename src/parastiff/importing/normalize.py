@@ -32,7 +32,7 @@ from ..modelfile.spec import LENGTH_UNITS, ClosureSpec, Point
 from ..modelfile.xml_extension import EXTENSION_TAGS
 from ..spatial import matrix_to_rpy
 from ..validation import listed, quoted
-from .assembly import ASSEMBLY_ITERATIONS, assemble
+from .assembly import ASSEMBLED, ASSEMBLY_ITERATIONS, assemble
 from .urdf_tree import (
     add_platform,
     bake_joint_values,
@@ -110,7 +110,9 @@ def normalize(robot: Element, extension: ModelExtension, source: str) -> Normali
                 gaps=after,
             )
         q = solved.q
-        notes.append(f"assembled the loops from the author's configuration (largest gap {residual:.3g} -> {solved.residual:.1e})")
+        notes.append(
+            f"assembled the loops from the author's configuration (largest gap {residual:.3g} -> below {ASSEMBLED:g})"
+        )  # where the converged iteration ended is rounding, different on every CPU: the bound it met is what is said
     if np.any(q != pin.neutral(model)):
         bake_joint_values(robot, _joint_values(model, q))
     extension = replace(extension, closures=closures, unit="m", assembly=(), platform=replace(extension.platform, create=False))

@@ -400,9 +400,10 @@ class Configuration:
         if spheres.least_measure(self.q) >= GIMBAL_LOCK_TOLERANCE:
             return
         measure = spheres.measures(self.q)
-        k = int(np.argmin(measure))
+        locked = np.flatnonzero(measure < GIMBAL_LOCK_TOLERANCE)  # the first in the file: several may lock at once
+        k = int(locked[0]) if locked.size else int(np.argmin(measure))
         raise SingularConfigurationError(
             f"limb {spheres.limb_names[k]}: its S joint ({spheres.joint_names[k]}) has lost rank "
-            f"at this pose (gimbal lock of the revolute joints modelling it, measure {measure[k]:.2g})",
+            f"at this pose (gimbal lock of the revolute joints modelling it, measure below {GIMBAL_LOCK_TOLERANCE:g})",
             limbs=(spheres.limb_names[k],),
         )

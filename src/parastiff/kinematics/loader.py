@@ -145,14 +145,16 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
     pin.framesForwardKinematics(model, data, q0)
     home = data.oMf[platform_frame]
     limbs = [_with_home_geometry(limb, data, home) for limb in limbs]
-    shortest = min(limbs, key=lambda limb: limb.home_length)
-    if not shortest.home_length > SHORTEST_LIMB:
+    too_short = [limb for limb in limbs if not limb.home_length > SHORTEST_LIMB]  # the first in the file, not the shortest:
+    if too_short:  # a symmetric model's legs are equal to the last digit
+        shortest = too_short[0]
         raise ModelTopologyError(
             f"{source}: limb {_name(shortest.name)[1:-1]} is {shortest.home_length:.3g} m long at the home pose: "
             f"its base and platform joints must be at least {SHORTEST_LIMB:g} m apart"
         )
-    longest = max(limbs, key=lambda limb: limb.home_length)
-    if longest.home_length > LONGEST_LIMB:
+    too_long = [limb for limb in limbs if limb.home_length > LONGEST_LIMB]
+    if too_long:
+        longest = too_long[0]
         raise ModelTopologyError(
             f"{source}: limb {_name(longest.name)[1:-1]} is {longest.home_length:.4g} m long: is the model written in millimetres? "
             'then add unit = "mm" to its sidecar (lengths must be in metres)'

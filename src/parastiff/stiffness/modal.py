@@ -38,6 +38,13 @@ MOTION_NAMES = ("x translation", "y translation", "z translation", "roll", "pitc
 DOMINANT_SHARE = 0.2
 """A coordinate is named in a mode's motion when its share of the scaled shape's squared norm is at least this."""
 
+REPEATED = 1e-9
+"""Relative difference of two omega^2 below which they count as one repeated frequency (a symmetric pose's pairs
+agree to about 1e-15; LAPACK then picks the pair's basis by the last digits of its arithmetic)."""
+
+AXIS_SHARE = 1e-6
+"""An axis whose M-projection onto a repeated mode's plane is below this share of the largest gives none of its shapes."""
+
 
 @dataclass(frozen=True)
 class ModalResult:
@@ -102,7 +109,57 @@ def generalized_modes(stiffness: Matrix, mass: Matrix) -> tuple[Matrix, Matrix]:
     shapes = np.swapaxes(inverse, -1, -2) @ vectors
     index = np.argmax(np.abs(shapes), axis=-2)[..., None, :]
     sign = np.sign(np.take_along_axis(shapes, index, axis=-2))
-    return values, shapes * np.where(sign == 0.0, 1.0, sign)
+    shapes = shapes * np.where(sign == 0.0, 1.0, sign)
+    return values, canonical_repeated_modes(values, shapes, m)
+
+
+def canonical_repeated_modes(omega_squared: Matrix, shapes: Matrix, mass: Matrix) -> Matrix:
+    """Mode shapes with a basis fixed by the coordinates wherever frequencies repeat (... x 6 x 6, columns phi_r).
+
+    At a symmetric pose two (or three) modes share one frequency and any M-orthonormal basis of
+    their plane is as good: LAPACK's choice follows the last digits of its arithmetic, which
+    differ between CPUs. Within each group of omega^2 equal to ``REPEATED`` relative, the
+    shapes are replaced by the M-orthogonal projections of the coordinate axes e_x, e_y, e_z,
+    e_rx, e_ry, e_rz, taken in that order and Gram-Schmidt orthonormalised (an axis whose
+    projection is below ``AXIS_SHARE`` of the largest is passed over), each signed so that
+    phi^T M e_j > 0 for the axis e_j it comes from. A group's plane is well determined (its
+    frequency is apart from the others), so the result is the same on every machine.
+    """
+    values = np.asarray(omega_squared, dtype=np.float64).reshape(-1, 6)
+    out = np.array(shapes, dtype=np.float64, copy=True)
+    flat = out.reshape(-1, 6, 6)
+    masses = np.broadcast_to(np.asarray(mass, dtype=np.float64), out.shape).reshape(-1, 6, 6)
+    scale = np.maximum(np.abs(values[:, 1:]), np.abs(values[:, :-1]))
+    repeated = np.abs(np.diff(values, axis=1)) <= REPEATED * scale  # repeated[n, r]: modes r and r + 1 share a frequency
+    for n in np.flatnonzero(repeated.any(axis=1)):
+        r = 0
+        while r < 5:
+            end = r
+            while end < 5 and repeated[n, end]:
+                end += 1
+            if end > r:  # modes r ... end share one frequency
+                flat[n, :, r : end + 1] = _axis_basis(flat[n, :, r : end + 1], masses[n])
+            r = end + 1
+    return out
+
+
+def _axis_basis(group: Matrix, mass: Matrix) -> Matrix:
+    """The M-orthonormal basis of the span of ``group`` (6 x g, M-orthonormal columns) made from the coordinate axes in order."""
+    coefficients = group.T @ mass  # column j: the coordinates of e_j's M-projection in the group's basis (g x 6)
+    largest = float(np.abs(coefficients).max())
+    chosen: list[Matrix] = []
+    for j in range(6):
+        if len(chosen) == group.shape[1]:
+            break
+        a = coefficients[:, j].copy()
+        for q in chosen:
+            a -= (q @ a) * q
+        norm = float(np.linalg.norm(a))
+        if norm > AXIS_SHARE * largest:
+            chosen.append(a / norm)
+    if len(chosen) < group.shape[1]:  # cannot happen for a basis of rank g; keep LAPACK's then
+        return group
+    return group @ np.column_stack(chosen)
 
 
 def frequencies_hz(omega_squared: Matrix) -> Matrix:

@@ -12,6 +12,9 @@ from numpy.typing import NDArray
 from ..readonly import freeze
 from .legs import LegModel, component_kind
 
+TIED_SHARE = 1e-9
+"""Relative difference of two strain energies below which :meth:`StiffnessResult.weakest_links` counts them as tied."""
+
 if TYPE_CHECKING:
     from .reference_point import ReferencePoint, StiffnessCentre
 
@@ -296,8 +299,15 @@ class StiffnessResult:
         return tuple(share for _, share in rows)
 
     def weakest_links(self) -> tuple[EnergyShare, ...]:
-        """:attr:`breakdown` sorted by share, largest first (the weak link first)."""
-        return tuple(sorted(self.breakdown, key=lambda r: -r.energy))
+        """:attr:`breakdown` sorted by share, largest first (the weak link first).
+
+        Energies equal to ``TIED_SHARE`` of the largest (a symmetric pose's legs agree to a few
+        ulp, in an order that follows the last digits of the arithmetic) keep the mechanism's order.
+        """
+        largest = max((r.energy for r in self.breakdown), default=0.0)
+        if not largest > 0:
+            return self.breakdown
+        return tuple(sorted(self.breakdown, key=lambda r: -round(r.energy / (largest * TIED_SHARE))))
 
     def limb_shares(self) -> dict[str, float]:
         """Every limb's share of the strain energy U_i / U (NaN when U = 0), in the mechanism's order."""

@@ -16,6 +16,7 @@ from ..errors import InvalidInputError, UnreachablePoseError
 from ..files import write_bytes, write_text, write_together
 from ..readonly import freeze
 from ..validation import finite_vector
+from .extremes import first_extreme
 from .grid import UNITS, plane_grid, plane_steps
 
 if TYPE_CHECKING:
@@ -107,8 +108,8 @@ class WorkspaceMap:
         """
         if not np.isfinite(self.vwi).any():
             raise UnreachablePoseError(f"no pose of the {self.plane} map of {self.model} is reachable and regular")
-        pick = np.nanargmax if self.index == "vwi" or _index(self.index).best == "max" else np.nanargmin
-        j, i = np.unravel_index(int(pick(self.vwi)), self.vwi.shape)
+        largest = self.index == "vwi" or _index(self.index).best == "max"
+        j, i = np.unravel_index(first_extreme(self.vwi, largest=largest), self.vwi.shape)  # tied points: the first in grid order
         return float(self.u[i]), float(self.v[j]), float(self.vwi[j, i])
 
     def units(self) -> dict[str, str]:

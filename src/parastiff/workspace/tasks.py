@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 from ..batch import BatchGeometry, evaluate
 from ..batch.closure import solve_free_coordinates
 from ..batch.status import OK
+from .extremes import TIED, first_extreme
 from .grid import WorkspaceGrid
 
 
@@ -54,7 +55,9 @@ class ChunkStats:
     @staticmethod
     def combine(parts: Sequence[ChunkStats]) -> ChunkStats:
         """Reduce several chunks' statistics into one."""
-        worst = min(parts, key=lambda p: p.worst)
+        smallest = min(p.worst for p in parts)
+        tied = [p for p in parts if p.worst <= smallest + TIED * abs(smallest)]  # a symmetric grid's pairs: the first by index
+        worst = min(tied, key=lambda p: p.worst_index if p.worst_index >= 0 else np.iinfo(np.int64).max)
         return ChunkStats(
             worst.worst, worst.worst_index, sum(p.total for p in parts), sum(p.count for p in parts), sum(p.evaluated for p in parts)
         )
@@ -77,5 +80,7 @@ def chunk_stats(
     if not ok.any():
         return ChunkStats(float("inf"), -1, 0.0, 0, stop - start)
     masked = np.where(ok, vwi, np.inf)
-    i = int(np.argmin(masked))
+    i = first_extreme(np.where(ok, vwi, np.nan))
+    if i < 0:  # no finite VWI (a zero wrench: infinite everywhere): the first pose with a result
+        i = int(np.flatnonzero(ok)[0])
     return ChunkStats(float(masked[i]), start + i, float(vwi[ok].sum()), int(ok.sum()), stop - start)
