@@ -68,7 +68,7 @@ print("threads identical", flush=True)
 """
 
 
-@pytest.mark.parametrize("mode, layer", [("tbb", "tbb"), ("forksafe", "workqueue")])
+@pytest.mark.parametrize("mode, layer", [pytest.param("tbb", "tbb", marks=pytest.mark.slow), ("forksafe", "workqueue")])  # one layer daily
 def test_forked_children_and_concurrent_threads_give_the_parents_numbers(tmp_path, mode, layer):
     require_module("numba", "pip install parastiff[fast]")
     if mode == "tbb":

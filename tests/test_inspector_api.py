@@ -252,6 +252,7 @@ def test_liveness_rules():
     assert live.page_gone(5.0 + HEARTBEAT_TIMEOUT + 1).startswith("no heartbeat")
 
 
+@pytest.mark.slow  # a server process started, signalled and reaped, and a wait for the page that never comes
 def test_open_stops_when_the_page_is_gone(tmp_path):
     """With --open (the browser a no-op here), the server stops once the page's scene socket closes."""
     require_module("meshcat", "pip install parastiff[viewer]")
@@ -279,6 +280,7 @@ def test_open_stops_when_the_page_is_gone(tmp_path):
     assert inspector.leftovers() == []
 
 
+@pytest.mark.slow  # a server process started, signalled and reaped
 def test_sigint_stops_cleanly():
     require_module("meshcat", "pip install parastiff[viewer]")
     inspector = InspectorProcess()

@@ -121,7 +121,7 @@ def is_server(args: list[str]) -> bool:
 
 
 def command_cases() -> list:
-    cases, seen = [], set()
+    cases, seen, kinds = [], set(), set()
     for line in command_lines():
         if line in EXCLUDED or line.split()[0] not in PROGRAMS:
             continue  # excluded, or an unknown line: test_every_block_and_line_is_run_or_excluded fails on it
@@ -131,7 +131,10 @@ def command_cases() -> list:
             while ident in seen:
                 ident, n = f"{slug(args)}-{n}", n + 1
             seen.add(ident)
-            slow = args[0] in SLOW or is_server(args)  # a server: a Meshcat server, the batch kernel's compilation, a stop
+            # A server (a Meshcat server, the batch kernel's compilation, a stop), OpenSees or a long run is slow; so is
+            # every line of a subcommand after its first, which keeps one process of each kind in the daily loop.
+            slow = args[0] in SLOW or is_server(args) or args[0] in kinds
+            kinds.add(args[0])
             cases.append(pytest.param(args, id=ident, marks=[pytest.mark.slow] if slow else []))
     return cases
 

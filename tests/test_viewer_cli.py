@@ -151,7 +151,11 @@ def test_bad_input_is_one_line(argv, message, capsys):
 
 @pytest.mark.parametrize(
     "sig, status",
-    [(signal.SIGINT, 130), (signal.SIGTERM, 130), (signal.SIGKILL, -signal.SIGKILL)],
+    [  # SIGINT daily; the others are each a server process started, signalled and reaped
+        (signal.SIGINT, 130),
+        pytest.param(signal.SIGTERM, 130, marks=pytest.mark.slow),
+        pytest.param(signal.SIGKILL, -signal.SIGKILL, marks=pytest.mark.slow),
+    ],
     ids=["SIGINT", "SIGTERM", "SIGKILL"],
 )
 def test_signal_stops_the_server(sig, status):

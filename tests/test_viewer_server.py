@@ -193,7 +193,9 @@ time.sleep(120)
 """
 
 
-@pytest.mark.parametrize("mode", ["thread", "fork"])
+@pytest.mark.parametrize(
+    "mode", ["thread", pytest.param("fork", marks=pytest.mark.slow)]
+)  # fork: a server process started, signalled and reaped
 def test_server_goes_with_a_killed_process(mode):
     proc = subprocess.Popen([sys.executable, "-c", KILLED_PROGRAM, mode], stdout=subprocess.PIPE, text=True, start_new_session=True)
     pid = None
