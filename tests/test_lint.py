@@ -18,10 +18,16 @@ def _tool(name: str) -> str:
     return str(path)
 
 
+CHECKED = ["src", "tests", "benchmarks", "examples", "scripts"]
+
+
 def test_ruff_is_clean():
-    out = subprocess.run(
-        [_tool("ruff"), "check", "src", "tests", "benchmarks", "examples"], cwd=ROOT, capture_output=True, text=True, timeout=300
-    )
+    out = subprocess.run([_tool("ruff"), "check", *CHECKED], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout[-3000:]
+
+
+def test_ruff_format_leaves_the_code_as_it_is():
+    out = subprocess.run([_tool("ruff"), "format", "--check", *CHECKED], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stdout[-3000:]
 
 

@@ -43,7 +43,7 @@ from ._compiled_kernels import (
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _add_flexure_leg(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l, row):  # type: ignore[no-untyped-def]
+def _add_flexure_leg(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l, row):
     """One limb's axial, bending and torsion stiffness into K' for every pose of the sub-block; $' and k_a into ``lv``."""
     f0, f1, f2, f3 = row[0], row[1], row[2], row[3]
     m0, m1, m2 = row[4], row[5], row[6]
@@ -98,7 +98,7 @@ def _add_flexure_leg(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _body(  # type: ignore[no-untyped-def]
+def _body(
     poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
     vwi, defl, kout, forces, cond, status, table, start, stop,
 ):  # fmt: skip
@@ -120,7 +120,7 @@ def _body(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def serial(  # type: ignore[no-untyped-def]
+def serial(
     poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
     vwi, defl, kout, forces, cond, status, table,
 ):  # fmt: skip
@@ -132,7 +132,7 @@ def serial(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
-def parallel(  # type: ignore[no-untyped-def]
+def parallel(
     poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
     vwi, defl, kout, forces, cond, status, table,
 ):  # fmt: skip

@@ -72,7 +72,7 @@ TRIG_RANGE = 1.0e5
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath={"contract"})
-def _sincos(x):  # type: ignore[no-untyped-def]
+def _sincos(x):
     """(sin x, cos x) to within ~1 ulp for |x| <= TRIG_RANGE, branch-free.
 
     Compiled without reassociation, which would merge the three parts of pi/2.
@@ -94,7 +94,7 @@ def _sincos(x):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _store_rotation(s, p, cr, sr, cp, sp, cy, sy):  # type: ignore[no-untyped-def]
+def _store_rotation(s, p, cr, sr, cp, sp, cy, sy):
     """R = Rz(yaw) Ry(pitch) Rx(roll) of pose p into the R segments."""
     s[(R_ + 0) * SUB + p] = cy * cp
     s[(R_ + 1) * SUB + p] = cy * sp * sr - sy * cr
@@ -108,7 +108,7 @@ def _store_rotation(s, p, cr, sr, cp, sp, cy, sy):  # type: ignore[no-untyped-de
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _arm(s, p, lx, ly, lz, ax, ay, az):  # type: ignore[no-untyped-def]
+def _arm(s, p, lx, ly, lz, ax, ay, az):
     """The lever r = R b and B - A = p + r - A at pose p (b = (lx, ly, lz) in the platform frame, A = (ax, ay, az)) [m]."""
     r00, r01, r02 = s[(R_ + 0) * SUB + p], s[(R_ + 1) * SUB + p], s[(R_ + 2) * SUB + p]
     r10, r11, r12 = s[(R_ + 3) * SUB + p], s[(R_ + 4) * SUB + p], s[(R_ + 5) * SUB + p]
@@ -120,7 +120,7 @@ def _arm(s, p, lx, ly, lz, ax, ay, az):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _line(s, p, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l):  # type: ignore[no-untyped-def]
+def _line(s, p, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l):
     """$'_i, k_i and the stroke flag (1.0 where L_i is outside [lo, hi]) of one limb at pose p.
 
     The limb's platform point is b = (lx, ly, lz) [m, platform frame] and its base
@@ -138,7 +138,7 @@ def _line(s, p, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l):  # type
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _store_line(lv, p, l0, l1, l2, l3, l4, l5, k):  # type: ignore[no-untyped-def]
+def _store_line(lv, p, l0, l1, l2, l3, l4, l5, k):
     """$' and k of pose p into the seven segments of ``lv`` (kept for the forces)."""
     lv[p], lv[SUB + p], lv[2 * SUB + p] = l0, l1, l2
     lv[3 * SUB + p], lv[4 * SUB + p], lv[5 * SUB + p] = l3, l4, l5
@@ -146,7 +146,7 @@ def _store_line(lv, p, l0, l1, l2, l3, l4, l5, k):  # type: ignore[no-untyped-de
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _accumulate(s, p, l0, l1, l2, l3, l4, l5, k):  # type: ignore[no-untyped-def]
+def _accumulate(s, p, l0, l1, l2, l3, l4, l5, k):
     """K' += k $' $'^T at pose p (the 21 lower entries)."""
     k0, k1, k2, k3, k4, k5 = k * l0, k * l1, k * l2, k * l3, k * l4, k * l5
     s[(K_ + 0) * SUB + p] += k0 * l0
@@ -173,7 +173,7 @@ def _accumulate(s, p, l0, l1, l2, l3, l4, l5, k):  # type: ignore[no-untyped-def
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn):  # type: ignore[no-untyped-def]
+def _accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn):
     """K' += k $' $'^T + kn $'' $''^T at pose p: one read-modify-write of each entry for two limbs."""
     k0, k1, k2, k3, k4, k5 = k * l0, k * l1, k * l2, k * l3, k * l4, k * l5
     j0, j1, j2, j3, j4, j5 = kn * n0, kn * n1, kn * n2, kn * n3, kn * n4, kn * n5
@@ -201,7 +201,7 @@ def _accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _add_limb(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l):  # type: ignore[no-untyped-def]
+def _add_limb(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l):
     """One limb (arguments as ``_line``) for every pose of the sub-block.
 
     Adds k $' $'^T to the K' segments and the stroke flag to the stroke counter;
@@ -215,7 +215,7 @@ def _add_limb(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l):  #
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _add_limb_pair(  # type: ignore[no-untyped-def]
+def _add_limb_pair(
     s,
     lx,
     ly,
@@ -253,7 +253,7 @@ def _add_limb_pair(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _add_limb_pair_lines(  # type: ignore[no-untyped-def]
+def _add_limb_pair_lines(
     s,
     lv,
     lv2,
@@ -292,7 +292,7 @@ def _add_limb_pair_lines(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _lower(s, seg, p):  # type: ignore[no-untyped-def]
+def _lower(s, seg, p):
     """The 21 lower entries (row-major) of the symmetric 6 x 6 held in segments seg..seg+20, at pose p."""
     return (
         s[(seg + 0) * SUB + p],
@@ -320,7 +320,7 @@ def _lower(s, seg, p):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _inverse_factor(a):  # type: ignore[no-untyped-def]
+def _inverse_factor(a):
     """M = L^-1 for the Cholesky factor L of a symmetric 6 x 6 (A = L L^T), branch-free.
 
     ``a`` holds A's 21 lower entries row-major; returns (bad, M's 21 lower entries
@@ -386,7 +386,7 @@ def _inverse_factor(a):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _inverse_trace(m):  # type: ignore[no-untyped-def]
+def _inverse_trace(m):
     """tr(A^-1) = |M|_F^2 from M = L^-1's 21 lower entries (``_inverse_factor``)."""
     return (
         m[0] * m[0]
@@ -414,7 +414,7 @@ def _inverse_trace(m):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _inverse_apply(m, w0, w1, w2, w3, w4, w5):  # type: ignore[no-untyped-def]
+def _inverse_apply(m, w0, w1, w2, w3, w4, w5):
     """D = A^-1 w = M^T (M w) from M = L^-1's 21 lower entries (``_inverse_factor``)."""
     g0, m10, g1, m20, m21, g2, m30, m31, m32, g3 = m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9]
     m40, m41, m42, m43, g4, m50, m51, m52, m53, m54, g5 = m[10], m[11], m[12], m[13], m[14], m[15], m[16], m[17], m[18], m[19], m[20]
@@ -434,7 +434,7 @@ def _inverse_apply(m, w0, w1, w2, w3, w4, w5):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _solve(s, w0, w1, w2, w3, w4, w5, max_condition):  # type: ignore[no-untyped-def]
+def _solve(s, w0, w1, w2, w3, w4, w5, max_condition):
     """Cholesky, bound, D', VWI and status of every pose of the sub-block (stage 4)."""
     for p in range(SUB):
         a = _lower(s, K_, p)
@@ -463,7 +463,7 @@ def _solve(s, w0, w1, w2, w3, w4, w5, max_condition):  # type: ignore[no-untyped
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _load_poses(s, poses, first, m):  # type: ignore[no-untyped-def]
+def _load_poses(s, poses, first, m):
     """Stages 1-2 for poses first..first+m-1: pose segments, R, and the K' and stroke segments zeroed."""
     for p in range(SUB):
         q = first + min(p, m - 1)
@@ -483,7 +483,7 @@ def _load_poses(s, poses, first, m):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, kout, forces, cond, status):  # type: ignore[no-untyped-def]
+def _store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, kout, forces, cond, status):
     """Stage 5 for poses first..first+m-1 (after the NONFINITE check of their coordinates)."""
     l_char = 1.0 / inv_l
     for p in range(m):
@@ -520,7 +520,7 @@ def _store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, ko
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _body(  # type: ignore[no-untyped-def]
+def _body(
     poses,
     base,
     local,
@@ -632,7 +632,7 @@ def _body(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def serial(  # type: ignore[no-untyped-def]
+def serial(
     poses,
     base,
     local,
@@ -680,7 +680,7 @@ def serial(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
-def parallel(  # type: ignore[no-untyped-def]
+def parallel(
     poses,
     base,
     local,

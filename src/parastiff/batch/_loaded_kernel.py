@@ -87,7 +87,7 @@ a single length [1/m]), F_y [N] (NaN: unknown), 1.0 where the buckling curve is 
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _leg(s, p, bx, by, bz, ax, ay, az, rig, off, slope, lo, hi, q, m, gx, gy, gz):  # type: ignore[no-untyped-def]
+def _leg(s, p, bx, by, bz, ax, ay, az, rig, off, slope, lo, hi, q, m, gx, gy, gz):
     """One leg at pose p: s, r, L, 1/L, k, the stroke flag and its weight share F at B (step 1-2)."""
     rx, ry, rz, ux, uy, uz = _arm(s, p, bx, by, bz, ax, ay, az)
     length = np.sqrt(ux * ux + uy * uy + uz * uz)
@@ -102,7 +102,7 @@ def _leg(s, p, bx, by, bz, ax, ay, az, rig, off, slope, lo, hi, q, m, gx, gy, gz
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _store_leg(lv, o, p, sx, sy, sz, rx, ry, rz, length, inv, k):  # type: ignore[no-untyped-def]
+def _store_leg(lv, o, p, sx, sy, sz, rx, ry, rz, length, inv, k):
     """s, r, L, 1/L and k of pose p into the leg's segments, ``lv`` from segment o on."""
     lv[(o + LS_ + 0) * SUB + p], lv[(o + LS_ + 1) * SUB + p], lv[(o + LS_ + 2) * SUB + p] = sx, sy, sz
     lv[(o + LR_ + 0) * SUB + p], lv[(o + LR_ + 1) * SUB + p], lv[(o + LR_ + 2) * SUB + p] = rx, ry, rz
@@ -110,7 +110,7 @@ def _store_leg(lv, o, p, sx, sy, sz, rx, ry, rz, length, inv, k):  # type: ignor
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
-def _add_weight(s, p, rx, ry, rz, fx, fy, fz):  # type: ignore[no-untyped-def]
+def _add_weight(s, p, rx, ry, rz, fx, fy, fz):
     """W += (F; r x F) and G += r F^T at pose p."""
     s[(W_ + 0) * SUB + p] += fx
     s[(W_ + 1) * SUB + p] += fy
@@ -130,7 +130,7 @@ def _add_weight(s, p, rx, ry, rz, fx, fy, fz):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _first_pass(s, ln, legs, i, pair, inv_l, gx, gy, gz):  # type: ignore[no-untyped-def]
+def _first_pass(s, ln, legs, i, pair, inv_l, gx, gy, gz):
     """Steps 1-2 of leg i (and i + 1 when ``pair``) for every pose of the sub-block."""
     c = legs[i]
     bx, by, bz, ax, ay, az = c[C_BX], c[C_BY], c[C_BZ], c[C_AX], c[C_AY], c[C_AZ]
@@ -168,7 +168,7 @@ def _first_pass(s, ln, legs, i, pair, inv_l, gx, gy, gz):  # type: ignore[no-unt
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _start(s, wrench, gravity, platform_mass, platform_com):  # type: ignore[no-untyped-def]
+def _start(s, wrench, gravity, platform_mass, platform_com):
     """W, G (the platform's weight at c = R c_p and the external wrench) and K_g's segments zeroed."""
     wx, wy, wz, mx, my, mz = wrench[0], wrench[1], wrench[2], wrench[3], wrench[4], wrench[5]
     fx, fy, fz = platform_mass * gravity[0], platform_mass * gravity[1], platform_mass * gravity[2]
@@ -197,7 +197,7 @@ def _start(s, wrench, gravity, platform_mass, platform_com):  # type: ignore[no-
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _balance(s, inv_l, max_condition):  # type: ignore[no-untyped-def]
+def _balance(s, inv_l, max_condition):
     """Step 1's factor and bound, step 3's D and the status so far, for every pose of the sub-block."""
     for p in range(SUB):
         a = _lower(s, K_, p)
@@ -217,7 +217,7 @@ def _balance(s, inv_l, max_condition):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _second_pass(s, ln, i):  # type: ignore[no-untyped-def]
+def _second_pass(s, ln, i):
     """Step 3's force t and step 4's K_g of leg i for every pose of the sub-block."""
     lv = ln[LEG * i * SUB : LEG * (i + 1) * SUB]
     for p in range(SUB):
@@ -264,7 +264,7 @@ def _second_pass(s, ln, i):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _margins(s, ln, legs, cheb, i):  # type: ignore[no-untyped-def]
+def _margins(s, ln, legs, cheb, i):
     """Step 5 for leg i: f(L) by Clenshaw's recurrence (one pass per coefficient), then the safety factor."""
     c = legs[i]
     scale, total, strength = c[C_CHEB_SCALE], c[C_CHEB_SUM], c[C_YIELD]
@@ -297,7 +297,7 @@ def _margins(s, ln, legs, cheb, i):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _tangent(s, inv_l, want_k):  # type: ignore[no-untyped-def]
+def _tangent(s, inv_l, want_k):
     """K_T = K_e + K_g - G (step 4), into the K_T segments when asked for, and the stability test."""
     l_char = 1.0 / inv_l
     l2 = l_char * l_char
@@ -405,7 +405,7 @@ def _tangent(s, inv_l, want_k):  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _store(s, ln, first, m, n_limb, want_k, out_k, out_t, out_sf, out_d, status):  # type: ignore[no-untyped-def]
+def _store(s, ln, first, m, n_limb, want_k, out_k, out_t, out_sf, out_d, status):
     """Poses first..first+m-1 into the outputs (NaN where unreachable, singular or not finite)."""
     for p in range(m):
         finite = True
@@ -433,7 +433,7 @@ def _store(s, ln, first, m, n_limb, want_k, out_k, out_t, out_sf, out_d, status)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _body(  # type: ignore[no-untyped-def]
+def _body(
     poses,
     legs,
     cheb,
@@ -472,7 +472,7 @@ def _body(  # type: ignore[no-untyped-def]
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
-def evaluate(  # type: ignore[no-untyped-def]
+def evaluate(
     poses,
     legs,
     cheb,

@@ -24,7 +24,7 @@ def loaded_analysis(
         return None
     gravity = parse_gravity(args.gravity)
     payload = parse_payload(args.payload, gravity)
-    return cfg.analyze_loaded(wrench, gravity=gravity, payload=payload, about=about)  # type: ignore[arg-type]
+    return cfg.analyze_loaded(wrench, gravity=gravity, payload=payload, about=about)
 
 
 def loads_report(loaded: LoadedAnalysis, unit: str = "m") -> str:

@@ -156,7 +156,7 @@ class BodyTree:
                 self.top_level += 1
             self._child(element, world, frame, childclass)
 
-    def _items(self, parent: Element, frame: Matrix, childclass: str):  # type: ignore[no-untyped-def]
+    def _items(self, parent: Element, frame: Matrix, childclass: str):
         """The children of ``parent`` with ``<frame>`` elements flattened: (element, its frame in the body frame, childclass)."""
         for element in parent:
             if not isinstance(element.tag, str):

@@ -129,7 +129,7 @@ def _scaled_extension(extension: ModelExtension, factor: float) -> ModelExtensio
     platform = replace(extension.platform, point=scaled(extension.platform.point), home_xyz=scaled(extension.platform.home_xyz))
     tolerance = None if extension.axis_tolerance is None else extension.axis_tolerance * factor
     assembly = tuple((name, value) for name, value in extension.assembly)  # prismatic values are scaled where they are used
-    return replace(extension, closures=closures, platform=platform, axis_tolerance=tolerance, assembly=assembly)  # type: ignore[arg-type]
+    return replace(extension, closures=closures, platform=platform, axis_tolerance=tolerance, assembly=assembly)
 
 
 def _assembly_start(model: pin.Model, extension: ModelExtension, source: str) -> np.ndarray:

@@ -292,7 +292,7 @@ class SceneSocket(tornado.websocket.WebSocketHandler):
         self.upstream_url = upstream_url
         self.upstream: Any = None
 
-    async def open(self) -> None:  # type: ignore[override]
+    async def open(self) -> None:
         """Connect to the Meshcat server, which replays the whole scene to a new connection."""
         live = self.state.liveness
         live.sockets += 1

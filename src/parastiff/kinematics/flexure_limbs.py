@@ -119,7 +119,7 @@ def flexure_limb_sets(
                 base_points[rows],
                 platform_points[rows],
                 tuple(batch.actuated[g] for g in rows),
-                legs=tuple(batch.limbs[g].leg for g in rows),  # type: ignore[misc]
+                legs=tuple(batch.limbs[g].leg for g in rows),
                 component_compliances=np.array([m[3] for m in members]) if same_legs else None,
             )
         )

@@ -272,7 +272,7 @@ class OneLimbSolver:
         p, g = solver.polynomial[row], solver.gamma_factor[row]
         terms = (p[0, 1], p[0, 2], p[0, 5], p[0, 6], p[1, 3], p[1, 7], p[2, 0], p[2, 1], p[3, 0], p[3, 1], p[4, 0], p[4, 1], p[4, 5])
         return cls(
-            projections=tuple(tuple(axis) for axis in solver.projections[row].tolist()),  # type: ignore[misc]
+            projections=tuple(tuple(axis) for axis in solver.projections[row].tolist()),
             terms=tuple(float(t) for t in terms),
             gamma_terms=(float(g[2, 0]), float(g[3, 0])),
             home_branch=float(solver.home_branch[row]),

@@ -146,7 +146,7 @@ def analyze_many_loaded(
     else:
         weightless = gravity is None or gravity is False
         g = np.zeros(3) if weightless else (None if gravity is True else gravity)
-        loaded = loaded_geometry(mech, g, payload)  # type: ignore[arg-type]
+        loaded = loaded_geometry(mech, g, payload)
     return evaluate_loaded(loaded, poses, wrench, stiffness=stiffness, solve=solve, chunk_size=chunk_size)
 
 

@@ -220,7 +220,7 @@ def axis_tolerance(model: pin.Model, data: pin.Data, extension: ModelExtension) 
     return DEFAULT_AXIS_TOLERANCE * max(reach, 1e-3)
 
 
-def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint, free_flyers, source, tolerance):  # type: ignore[no-untyped-def]
+def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint, free_flyers, source, tolerance):
     fixed_end = False
     if spec.closure is not None:
         closure = extension.closure(spec.closure)

@@ -112,7 +112,7 @@ def _eigh(a: Matrix) -> tuple[NDArray[np.float64], Matrix]:
         eigenvalues, vectors = _eigh_lo(a, signature="d->dd")
         if not np.isnan(eigenvalues[0]):
             return eigenvalues, vectors
-    return np.linalg.eigh(a)  # type: ignore[return-value]
+    return np.linalg.eigh(a)
 
 
 def _condition(eigenvalues: NDArray[np.floating]) -> float:

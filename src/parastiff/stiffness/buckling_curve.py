@@ -102,7 +102,7 @@ def _curve(leg: LegModel, low: float, high: float) -> BucklingCurve | None:
 
     def f(x: NDArray[np.float64]) -> NDArray[np.float64]:
         lengths = 0.5 * (low + high) + 0.5 * (high - low) * x
-        return np.array([buckling_load(leg, float(length), name) * length**2 for length in lengths])  # type: ignore[operator]
+        return np.array([buckling_load(leg, float(length), name) * length**2 for length in lengths])
 
     nodes = np.cos(math.pi * (np.arange(DEGREE + 1) + 0.5) / (DEGREE + 1))
     coefficients = chebyshev.chebfit(nodes, f(nodes), DEGREE)

@@ -128,7 +128,7 @@ def limb_compliances(
     return 0.5 * (compliance + compliance.transpose(0, 2, 1))
 
 
-def _torsion_and_bending(rod, name, length, e, torsion, transverse, bending, twisted, bent):  # type: ignore[no-untyped-def]
+def _torsion_and_bending(rod, name, length, e, torsion, transverse, bending, twisted, bent):
     n = torsion.shape[0]
     extra = np.zeros((n, n))
     if twisted:

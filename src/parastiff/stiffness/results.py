@@ -179,13 +179,13 @@ class LineLimbSetResult(LimbSetResult):
     """
 
     @cached_property
-    def strain_energies(self) -> Vector:  # type: ignore[override]
+    def strain_energies(self) -> Vector:
         """U_i = f_i^2 C_i / 2 (g) [J] (eq. 2)."""
         stretch = self.__dict__["_stretch"]
         return freeze(0.5 * stretch * stretch)
 
     @cached_property
-    def compliances(self) -> NDArray[np.float64]:  # type: ignore[override]
+    def compliances(self) -> NDArray[np.float64]:
         """C_i = 1 / k_i (g x 1 x 1) [m/N] (eq. 5)."""
         return freeze((1.0 / self.__dict__["_stiffnesses"])[:, None, None])
 

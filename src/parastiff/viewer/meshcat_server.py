@@ -40,7 +40,7 @@ def url_host(host: str) -> str:
     return f"[{shown}]" if ":" in shown else shown
 
 
-class HostBridge(ZMQWebSocketBridge):  # type: ignore[misc]  # meshcat has no type information
+class HostBridge(ZMQWebSocketBridge):  # meshcat has no type information
     """Meshcat's bridge with ZeroMQ on 127.0.0.1 and the web page listening on ``web_host`` only."""
 
     def __init__(self, web_host: str) -> None:

@@ -259,7 +259,7 @@ def build_scene(
     for part in visuals.parts:
         owner = part.owner if part.owner in forces else None
         color = body_colors[owner] if owner is not None else part.color[:3]
-        objects.append(SceneObject(f"{ROOT}/model/{part.name}", part.shape, color, part.color[3], placements[part.name], "model", owner))  # type: ignore[arg-type]
+        objects.append(SceneObject(f"{ROOT}/model/{part.name}", part.shape, color, part.color[3], placements[part.name], "model", owner))
 
     force_style, moment_style = arrow_styles(cfg)
     limb_arrows: dict[str, Arrow] = {}

@@ -226,7 +226,7 @@ def _die_with_parent() -> Callable[[], None] | None:
 def _window_class() -> type:
     from meshcat.visualizer import ViewerWindow
 
-    class Window(ViewerWindow):  # type: ignore[misc]
+    class Window(ViewerWindow):
         """A ViewerWindow on a server this module started, with time limits on every reply."""
 
         def __init__(self, process: subprocess.Popen[Any], zmq_url: str, web_url: str) -> None:

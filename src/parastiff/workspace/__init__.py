@@ -23,7 +23,7 @@ from .progress import ProgressBar
 from .sweep import DesignResult, sweep_designs
 
 
-def plot_map(*args, **kwargs):  # type: ignore[no-untyped-def]
+def plot_map(*args, **kwargs):
     """Draw a map into a PNG; see :func:`parastiff.workspace.plot.plot_map` (needs matplotlib)."""
     from .plot import plot_map as _plot_map
 

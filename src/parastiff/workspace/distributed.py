@@ -132,7 +132,7 @@ class _Runner:
             return None
         finally:
             future.release()
-        return stats  # type: ignore[no-any-return]
+        return stats
 
     def threads(self) -> int:
         """Worker threads in the cluster now (0 when the scheduler cannot be asked)."""

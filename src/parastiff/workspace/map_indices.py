@@ -74,7 +74,7 @@ def _vwi(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[n
     return np.asarray(res.vwi), np.asarray(res.status)
 
 
-def _loaded(mech: Mechanism, poses: Array, load: MapLoad, stiffness: bool = True):  # type: ignore[no-untyped-def]
+def _loaded(mech: Mechanism, poses: Array, load: MapLoad, stiffness: bool = True):
     from ..kinematics.loaded_batch import analyze_many_loaded
 
     return analyze_many_loaded(mech, poses, load.wrench, gravity=load.gravity, payload=load.payload, stiffness=stiffness)  # type: ignore[arg-type]

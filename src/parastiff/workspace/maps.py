@@ -164,7 +164,7 @@ def vwi_map(
     )
 
 
-def _index(name: str):  # type: ignore[no-untyped-def]
+def _index(name: str):
     from .map_indices import map_index
 
     return map_index(name)

@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from ...stiffness import ReferencePoint, StiffnessResult
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("analyze", help="stiffness matrix, deflection, limb forces, strain energy and VWI at a pose")
     add_model_argument(p)

@@ -13,7 +13,7 @@ from .common import add_package_dir_argument, print_json
 EXIT_PROBLEMS = 1
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("check", help="report every problem of a robot description and print a sidecar skeleton")
     p.add_argument("file", help="a URDF (or .xacro) file")

@@ -12,7 +12,7 @@ from .common import add_gravity_payload_arguments, add_model_argument, add_pose_
 MAX_SAMPLES = 100_000
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("curve", help="load-deflection curve: linear K^-1 W against the exact equilibrium with locked actuators")
     add_model_argument(p)

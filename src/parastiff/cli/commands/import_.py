@@ -8,7 +8,7 @@ import sys
 from .common import add_package_dir_argument
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("import", help="write a normalised parastiff URDF from a robot description and its sidecar")
     p.add_argument("file", help="a URDF (or .xacro) file")

@@ -7,7 +7,7 @@ import argparse
 from .common import add_model_argument, print_json
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("info", help="limbs, limb types, joints and mobility of a model")
     add_model_argument(p)

@@ -18,7 +18,7 @@ from .common import add_model_argument, add_pose_argument, add_wrench_argument
 POSE_HELP = "initial pose x,y,z,roll,pitch,yaw [m, rad; pi/9 accepted] (default: the model's home pose); the page's URL carries it after"
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("inspect", help="interactive stiffness inspector in the browser: sliders, live results, VWI map")
     add_model_argument(p)

@@ -19,7 +19,7 @@ PROGRESS_FROM = 1_000_000
 """Grids of at least this many poses show a progress bar (when stderr is a terminal, or with --progress)."""
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("map", help="VWI over a plane of poses: .npz, .csv and a PNG heatmap")
     add_model_argument(p)

@@ -7,7 +7,7 @@ import argparse
 from ...builtin import builtin_models
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("models", help="list the built-in models")
     p.set_defaults(handler=run)

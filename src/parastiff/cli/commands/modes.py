@@ -13,7 +13,7 @@ if TYPE_CHECKING:
     from ...kinematics.modes import Modes
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser(
         "modes",

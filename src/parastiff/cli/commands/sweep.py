@@ -28,7 +28,7 @@ SCHEDULER_ADDRESS = re.compile(r"^(?P<scheme>[a-z]+)://(?P<host>\[[0-9a-fA-F:.]+
 """scheme://host:port, host a name, an IPv4 address or a bracketed IPv6 address."""
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand.
 
     MODEL and --pose were once written ``--model NAME`` and ``--at POSE``; both

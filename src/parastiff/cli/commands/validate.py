@@ -15,7 +15,7 @@ MAX_ELEMENTS_PER_LIMB = 1000
 """Most beam elements along a limb (--elements-per-limb); the FE agreement converges long before."""
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser(
         "validate",

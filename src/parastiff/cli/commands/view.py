@@ -31,7 +31,7 @@ MODE_REPETITIONS = 1000
 """How many periods a mode's animation plays."""
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("view", help="show the pose, limb forces and deflection in a browser (Meshcat)")
     add_model_argument(p)
