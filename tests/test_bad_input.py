@@ -183,3 +183,24 @@ def test_failed_build_writes_nothing(tmp_path, monkeypatch):
     with pytest.raises(parastiff.BuildError, match="limb_types must list six limbs, got 2"):
         build_module.build_models(None, tmp_path)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_an_unknown_name_is_a_key_error_that_lists_the_names(paper_mech):
+    # One error for every lookup by name: a ParastiffError (the CLI's one line) and a KeyError (a mapping's).
+    result = paper_mech.home().analyze([0, 0, -1, 0, 0, 0])
+    for lookup, kind in ((paper_mech.limb, "limb"), (result.limb, "limb"), (paper_mech.home().frame_placement, "frame")):
+        with pytest.raises(parastiff.UnknownNameError) as refused:
+            lookup("leg7")
+        assert isinstance(refused.value, KeyError) and isinstance(refused.value, parastiff.ParastiffError)
+        assert refused.value.name == "leg7" and str(refused.value).startswith(f"no {kind} 'leg7'; {kind}s: ")
+        if kind == "limb":
+            assert refused.value.available == ("leg1", "leg2", "leg3", "leg4", "leg5", "leg6")
+        else:
+            assert "platform" in refused.value.available
+
+
+def test_the_public_errors_and_the_payload_are_exported():
+    for name in ("Payload", "EquilibriumError", "MemoryLimitError", "ClusterError", "UnknownNameError"):
+        assert name in parastiff.__all__ and getattr(parastiff, name).__name__ == name
+    assert set(parastiff.errors.__all__) <= set(dir(parastiff.errors))
+    assert "EquilibriumError" in parastiff.errors.__all__

@@ -161,3 +161,14 @@ def test_an_odd_number_of_legs() -> None:
     assert relative(seven.forces[:, :6] + np.c_[seven.forces[:, 6], np.zeros((3, 5))], six.forces) < 1e-12
     np.testing.assert_allclose(seven.safety_factors[:, [0, 6]], six.safety_factors[:, [0, 0]], rtol=1e-12, atol=0)
     np.testing.assert_allclose(seven.safety_factors[:, 1:6], six.safety_factors[:, 1:6], rtol=1e-12, atol=0)
+
+
+def test_the_mechanism_offers_the_loaded_batch_and_its_ok_mask() -> None:
+    # Mechanism.analyze_many_loaded is the function on the same inputs: the same numbers, bit for bit
+    # (one kernel, one process); ok is status 0, as BatchResult.ok.
+    mech = parastiff.load("paper_6sps")
+    poses = np.vstack([mech.home_pose.as_vector() + OFFSETS, [0.0, 0.0, 0.9, 0.0, 0.0, 0.0]])
+    by_method = mech.analyze_many_loaded(poses, WRENCH, gravity=True, payload=PAYLOAD)
+    by_function = analyze_many_loaded(mech, poses, WRENCH, gravity=True, payload=PAYLOAD)
+    np.testing.assert_array_equal(by_method.forces, by_function.forces)
+    assert by_method.ok.tolist() == [True, True, True, False] and (by_method.ok == (by_method.status == OK)).all()

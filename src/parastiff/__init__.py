@@ -29,10 +29,13 @@ from .errors import (
     AssemblyError,
     BuildError,
     ClosureFailedError,
+    ClusterError,
+    EquilibriumError,
     FEAnalysisError,
     InconsistentPoseError,
     InvalidInputError,
     LimbTypeError,
+    MemoryLimitError,
     ModelFormatError,
     ModelRepairWarning,
     ModelTopologyError,
@@ -42,6 +45,7 @@ from .errors import (
     ParastiffWarning,
     SingularConfigurationError,
     UnknownModelError,
+    UnknownNameError,
     UnreachablePoseError,
     VisualGeometryWarning,
 )
@@ -49,6 +53,7 @@ from .errors import (
 if TYPE_CHECKING:
     from .importing import load_mechanism, load_mechanism_from_string
     from .kinematics import Configuration, Limb, LimbKinematics, Mechanism
+    from .payload import Payload
     from .spatial import Pose
     from .stiffness import LimbResult, StiffnessResult
 
@@ -62,6 +67,7 @@ _LAZY = {
     "load_mechanism": ".importing",
     "load_mechanism_from_string": ".importing",
     "Pose": ".spatial",
+    "Payload": ".payload",
     "LimbResult": ".stiffness",
     "StiffnessResult": ".stiffness",
 }
@@ -140,6 +146,8 @@ __all__ = [
     "AssemblyError",
     "BuildError",
     "ClosureFailedError",
+    "ClusterError",
+    "EquilibriumError",
     "FEAnalysisError",
     "Configuration",
     "DEFAULT_MODEL",
@@ -149,6 +157,7 @@ __all__ = [
     "LimbKinematics",
     "LimbResult",
     "LimbTypeError",
+    "MemoryLimitError",
     "Mechanism",
     "ModelFormatError",
     "ModelTopologyError",
@@ -161,7 +170,9 @@ __all__ = [
     "SingularConfigurationError",
     "StiffnessResult",
     "UnknownModelError",
+    "UnknownNameError",
     "UnreachablePoseError",
+    "Payload",
     "__version__",
     "builtin_names",
     "load",

@@ -18,6 +18,7 @@ __all__ = [
     "LimbTypeError",
     "AssemblyError",
     "UnknownModelError",
+    "UnknownNameError",
     "UnreachablePoseError",
     "InconsistentPoseError",
     "ClosureFailedError",
@@ -26,6 +27,7 @@ __all__ = [
     "OptionalDependencyError",
     "FEAnalysisError",
     "OutputFileError",
+    "EquilibriumError",
     "MemoryLimitError",
     "ClusterError",
     "ParastiffWarning",
@@ -70,6 +72,32 @@ class AssemblyError(ModelTopologyError):
 
 class UnknownModelError(ParastiffError, LookupError):
     """No built-in model and no file goes by the given name."""
+
+
+LISTED_NAMES = 40
+"""Names an :class:`UnknownNameError` message lists before "and N more" (all are in ``available``)."""
+
+
+class UnknownNameError(ParastiffError, KeyError):
+    """A limb, frame or other part looked up by a name the model does not have.
+
+    Attributes:
+        name: the name asked for.
+        available: the names that exist, in the model's order.
+
+    """
+
+    def __init__(self, kind: str, name: object, available: Sequence[str]) -> None:
+        self.kind = kind
+        self.name = name
+        self.available = tuple(available)
+        shown = ", ".join(self.available[:LISTED_NAMES]) + (
+            f" and {len(self.available) - LISTED_NAMES} more" if len(self.available) > LISTED_NAMES else ""
+        )
+        super().__init__(f"no {kind} {name!r}; {kind}s: {shown or 'none'}")
+
+    def __str__(self) -> str:  # KeyError's own __str__ would print the message with quotes around it
+        return str(self.args[0])
 
 
 class UnreachablePoseError(ParastiffError):

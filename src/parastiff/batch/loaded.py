@@ -38,7 +38,7 @@ from .analyze import _solved, as_poses, require_finite
 from .closure import solve_free_coordinates
 from .geometry import BatchGeometry
 from .inputs import positive_int, real_vector
-from .status import UNREACHABLE
+from .status import OK, UNREACHABLE
 
 Array = NDArray[np.float64]
 
@@ -145,6 +145,11 @@ class LoadedBatchResult:
         known = ~np.isnan(self.safety_factors)
         smallest = np.where(known, self.safety_factors, np.inf).min(axis=1)
         return np.where(known.any(axis=1), smallest, np.nan)
+
+    @property
+    def ok(self) -> NDArray[np.bool_]:
+        """Mask of reachable, regular and stable poses (status 0), as :attr:`BatchResult.ok`."""
+        return self.status == OK
 
     @property
     def over_limit(self) -> NDArray[np.bool_]:

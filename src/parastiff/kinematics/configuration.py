@@ -11,7 +11,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..conventions import MAX_CONDITION
-from ..errors import InvalidInputError, SingularConfigurationError
+from ..errors import InvalidInputError, SingularConfigurationError, UnknownNameError
 from ..readonly import freeze
 from ..screws import normalise_line_wrenches, spherical_joint_twists, split_wrench_batch, twist_rank
 from ..spatial import Pose, cross
@@ -142,7 +142,7 @@ class Configuration:
         """Placement of a Pinocchio frame (a URDF link or joint name) in the base frame."""
         model = self.mechanism.model
         if not model.existFrame(frame):
-            raise KeyError(f"no frame {frame!r}")
+            raise UnknownNameError("frame", frame, [f.name for f in model.frames])
         data = model.createData()
         pin.framesForwardKinematics(model, data, self.q)
         return data.oMf[model.getFrameId(frame)].copy()

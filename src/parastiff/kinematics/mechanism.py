@@ -14,7 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..batch import BatchGeometry
 from ..conventions import LENGTH_TOLERANCE, POSE_COORDINATES
-from ..errors import InvalidInputError, ParastiffError
+from ..errors import InvalidInputError, ParastiffError, UnknownNameError
 from ..modelfile import ModelExtension
 from ..readonly import read_only
 from ..screws import twist_rank
@@ -31,6 +31,7 @@ from .limb_batch import LimbBatch, RevoluteSpheres, batch_limbs, revolute_sphere
 
 if TYPE_CHECKING:
     from ..batch import BatchResult
+    from ..batch.loaded import LoadedBatchResult
     from ..payload import Payload
     from .modes_batch import BatchInertia, FrequencyBatch
 
@@ -149,7 +150,7 @@ class Mechanism:
         for limb in self.limbs:
             if limb.name == name:
                 return limb
-        raise KeyError(f"no limb {name!r}; limbs: {', '.join(self.limb_names)}")
+        raise UnknownNameError("limb", name, self.limb_names)
 
     @property
     def mobility(self) -> int:
@@ -230,6 +231,14 @@ class Mechanism:
         from ..batch.analyze import analyze_many
 
         return analyze_many(self.batch_geometry, poses, wrench, **options)
+
+    def analyze_many_loaded(
+        self, poses: ArrayLike, wrench: ArrayLike = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), **options: Any
+    ) -> LoadedBatchResult:
+        """Loaded batch of N poses (N x 6): K_T, leg forces and safety factors; see :func:`.loaded_batch.analyze_many_loaded`."""
+        from .loaded_batch import analyze_many_loaded
+
+        return analyze_many_loaded(self, poses, wrench, **options)
 
     @cached_property
     def batch_inertia(self) -> BatchInertia:

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import UnknownNameError
 from ..readonly import freeze
 from .legs import LegModel, component_kind
 
@@ -285,7 +286,7 @@ class StiffnessResult:
         for limb in self.limbs:
             if limb.name == name:
                 return limb
-        raise KeyError(f"no limb {name!r}; limbs: {', '.join(l.name for l in self.limbs)}")
+        raise UnknownNameError("limb", name, [limb.name for limb in self.limbs])
 
     @cached_property
     def breakdown(self) -> tuple[EnergyShare, ...]:
