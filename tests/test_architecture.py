@@ -137,3 +137,52 @@ def test_the_checker_catches_a_forbidden_import(tmp_path, monkeypatch):
     found = violations()
     assert any("stiffness/bad.py:1: layer stiffness imports the third-party package pinocchio" in p for p in found)
     assert any("stiffness/bad.py:2: layer stiffness imports parastiff.kinematics (layer kinematics)" in p for p in found)
+
+
+def top_level_unit(module: str) -> str:
+    """The top-level package or loose module ``module`` belongs to (``parastiff`` for the package's own __init__)."""
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 else "parastiff"
+
+
+def import_cycles(package: Path) -> list[list[str]]:
+    """The cycles between top-level packages and loose modules (imports inside functions count; TYPE_CHECKING ones do not)."""
+    graph: dict[str, set[str]] = {}
+    for path in sorted(package.rglob("*.py")):
+        source = top_level_unit(module_name(path))
+        for target, _ in imports_of(path):
+            if target.split(".")[0] == "parastiff" and top_level_unit(target) not in (source, "parastiff"):
+                graph.setdefault(source, set()).add(top_level_unit(target))
+    cycles, finished = [], set()
+
+    def visit(node: str, trail: list[str]) -> None:
+        if node in trail:
+            cycles.append(trail[trail.index(node) :] + [node])
+            return
+        if node in finished:
+            return
+        for successor in sorted(graph.get(node, ())):
+            visit(successor, trail + [node])
+        finished.add(node)
+
+    for start in sorted(graph):
+        visit(start, [])
+    return cycles
+
+
+def test_no_import_cycle_between_top_level_packages_or_loose_modules():
+    # The api (parastiff/__init__.py) is the exception by construction: every layer imports errors and
+    # conventions through the package, and the package re-exports the layers' public names lazily.
+    assert import_cycles(PACKAGE) == []
+
+
+def test_the_cycle_check_catches_a_cycle_through_a_function_import(tmp_path, monkeypatch):
+    fake = tmp_path / "src" / "parastiff"
+    for name in ("inspector", "cli"):
+        (fake / name).mkdir(parents=True)
+        (fake / name / "__init__.py").write_text("")
+    (fake / "__init__.py").write_text("")
+    (fake / "inspector" / "server.py").write_text("def f():\n    from ..cli import main\n")
+    (fake / "cli" / "main.py").write_text("from ..inspector import server\n")
+    monkeypatch.setattr(sys.modules[__name__], "PACKAGE", fake)
+    assert import_cycles(fake) == [["cli", "inspector", "cli"]]

@@ -14,8 +14,8 @@ import pytest
 
 import parastiff
 from parastiff.cli import main
-from parastiff.cli.jsonout import NOT_FINITE, ZERO_WRENCH_VWI, dumps, strict, undefined
 from parastiff.errors import InvalidInputError
+from parastiff.reports.jsonout import NOT_FINITE, ZERO_WRENCH_VWI, dumps, strict, undefined
 from parastiff.spatial import Pose
 from parastiff.workspace.grid import WorkspaceGrid, plane_grid
 from parastiff.workspace.maps import MAX_MAP_POSES, map_steps, vwi_map

@@ -12,6 +12,9 @@ from __future__ import annotations
 POSE_COORDINATES = ("x", "y", "z", "roll", "pitch", "yaw")
 """Names of the six pose coordinates, in the order of a pose vector."""
 
+DEFAULT_WRENCH = (0.0, 0.0, -1.0, 0.0, 0.0, 0.0)
+"""The wrench [N, N m] analysed when none is given (the command line, the inspector): 1 N down at the reference point."""
+
 POSE_UNITS = {"x": "m", "y": "m", "z": "m", "roll": "rad", "pitch": "rad", "yaw": "rad"}
 """SI unit of each pose coordinate."""
 

@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
+from ..reports.jsonout import vwi_reason
 from ..spatial import Pose
 from ..stiffness import ReferencePoint, StiffnessResult, centre_of_stiffness
-from .jsonout import vwi_reason
 
 LENGTH_UNITS = {"m": 1.0, "mm": 1e3, "um": 1e6}
 """The display units of length of ``parastiff analyze --unit`` and their factor from metres
@@ -55,12 +54,6 @@ def centre_line(point: ReferencePoint, k: np.ndarray, unit: str) -> str:
         f"centre of stiffness (where K_tr is symmetric, Loncaric 1987): x, y, z = {_triple(at.local * f)} {unit} in the platform frame "
         f"({_triple(at.position * f)} {unit} in the base frame); residual coupling {centre.residual_coupling:.3g}"
     )
-
-
-def point_payload(point: ReferencePoint, k: np.ndarray) -> dict[str, Any]:
-    """The JSON keys ``about`` (the point K, W and D are about) and ``centre_of_stiffness`` (SI)."""
-    centre = centre_of_stiffness(k, point)
-    return {"about": point.as_dict(), "centre_of_stiffness": dict(centre.as_dict())}
 
 
 def datasheet_lines(k: np.ndarray, unit: str) -> list[str]:

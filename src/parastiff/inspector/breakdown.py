@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from ..cli.jsonout import NO_ENERGY_SHARES, STATUS
+from ..reports.jsonout import NO_ENERGY_SHARES, STATUS
 
 if TYPE_CHECKING:
     from ..stiffness import StiffnessResult
@@ -21,7 +21,7 @@ def breakdown_panel(result: StiffnessResult) -> dict[str, Any]:
     Keys: ``strain_energy`` U = W.D / 2 [J]; ``limb_shares``, every limb's
     U_i / U; ``weakest``, the limb and component of the largest share. When U = 0
     the shares are None and ``weakest`` None, with the reason under ``status``
-    (strict JSON, :mod:`parastiff.cli.jsonout`). The rows are the answer's
+    (strict JSON, :mod:`parastiff.reports.jsonout`). The rows are the answer's
     ``analysis.breakdown``.
     """
     total = 0.5 * result.work

@@ -20,7 +20,7 @@ Tornado (which Meshcat brings) serves, on ``host`` (127.0.0.1 unless told otherw
 A body the API does not accept gets status 400 and ``{"error": "<one line>"}``; a
 pose the mechanism cannot take gets 422 and ``{"error", "reason", "limbs"}``; any
 other fault 500 with one line. No answer ever holds a traceback, and the server
-keeps serving. JSON answers follow :mod:`parastiff.cli.jsonout` (strict JSON).
+keeps serving. JSON answers follow :mod:`parastiff.reports.jsonout` (strict JSON).
 
 :func:`serve` runs until Ctrl-C or SIGTERM (or ``duration`` seconds); with
 ``watch_page`` (``parastiff inspect --open``) also until the page is gone: no page
@@ -50,8 +50,8 @@ import tornado.web
 import tornado.websocket
 
 from ..builtin import frontend_dir
-from ..cli.jsonout import strict
 from ..errors import InvalidInputError, ParastiffError
+from ..reports.jsonout import strict
 from ..viewer._deps import meshcat_viewer_script
 from ..viewer.api import static_html
 from .drawing import SceneDrawer

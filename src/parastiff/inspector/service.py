@@ -4,7 +4,7 @@
 objects (SI units):
 
 - :meth:`~Inspector.analyze`: the object ``parastiff analyze --json`` prints (the
-  same builder, :func:`parastiff.cli.commands.analyze.analysis_payload`);
+  same builder, :func:`parastiff.reports.analysis.analysis_payload`);
 - :meth:`~Inspector.inspect`: that object under ``"analysis"``, with what the page
   shows beside it: the directional stiffnesses of K, the compliance ellipsoids,
   each limb's stroke used and share of the strain energy, the slider ranges;
@@ -28,11 +28,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..batch.geometry import BatchGeometry
-from ..cli.commands.analyze import analysis_payload
-from ..cli.commands.common import DEFAULT_WRENCH
-from ..conventions import PLANES, POSE_COORDINATES, POSE_UNITS
+from ..conventions import DEFAULT_WRENCH, PLANES, POSE_COORDINATES, POSE_UNITS
 from ..errors import InconsistentPoseError, ParastiffError, SingularConfigurationError, UnreachablePoseError
 from ..indices import compliance_ellipsoids, rotational_stiffness, stiffness_range, translational_stiffness
+from ..reports.analysis import analysis_payload
 from ..viewer.ellipsoids import drawn_factor
 from ..workspace.maps import vwi_map
 from .breakdown import breakdown_panel
@@ -44,7 +43,7 @@ if TYPE_CHECKING:
     from ..kinematics import Configuration, Mechanism
     from ..stiffness import StiffnessResult
 
-WRENCH = tuple(float(v) for v in DEFAULT_WRENCH.split(","))
+WRENCH = DEFAULT_WRENCH
 """The wrench of a request that gives none: the CLI's default, 1 N downwards [N, N m]."""
 ELLIPSOID_LENGTH = 0.6
 """Drawn length of the largest semi-axis of each ellipsoid at the home pose under no load, as a share of the characteristic length."""

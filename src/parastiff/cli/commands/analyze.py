@@ -3,10 +3,9 @@
 from __future__ import annotations
 
 import argparse
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 from ..argparser import NumbersOption
-from ..jsonout import NO_ENERGY_SHARES, undefined, vwi_reason
 from ..parsing import parse_about, parse_pose, parse_vector
 from .common import add_load_arguments, add_model_argument, add_pose_wrench_arguments, print_json
 
@@ -15,8 +14,7 @@ ABOUT_HELP = (
 )
 
 if TYPE_CHECKING:
-    from ...kinematics import Configuration
-    from ...stiffness import ReferencePoint, StiffnessResult
+    pass
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -38,34 +36,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=run)
 
 
-def analysis_payload(
-    model: str, cfg: Configuration, result: StiffnessResult, point: ReferencePoint | None = None, loaded: Any = None
-) -> dict[str, Any]:
-    """The object ``parastiff analyze --json`` prints (SI), before strict JSON writing; the inspector's API answers it too.
-
-    ``point`` is the point K, W and D are about (default: the platform reference
-    point, ``cfg.reference()``); ``loaded`` the loaded analysis of the load options, if any.
-    """
-    from ..report import point_payload
-
-    payload = result.as_dict()
-    if loaded is not None:
-        payload.update(loaded.as_dict())
-    payload["model"] = model
-    payload["pose"] = cfg.pose.as_vector().tolist()
-    payload["units"] = "SI: m, N, N m, rad, J; vwi in 1/J"
-    payload.update(point_payload(cfg.reference() if point is None else point, result.stiffness_matrix))
-    reason = vwi_reason(result.vwi)
-    if reason is not None:
-        undefined(payload, "vwi", reason)
-    rows = [row.as_dict() for row in result.weakest_links()]
-    payload["breakdown"] = rows if result.work > 0 else [undefined(row, "share", NO_ENERGY_SHARES) for row in rows]
-    return payload
-
-
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
     from ... import load
+    from ...reports.analysis import analysis_payload
     from ..loads import loaded_analysis, loads_report
     from ..report import breakdown_report, stiffness_report
 

@@ -1,4 +1,4 @@
-"""Options shared by several subcommands; the JSON output is :func:`parastiff.cli.jsonout.print_json`.
+"""Options shared by several subcommands; the JSON output is :func:`parastiff.reports.jsonout.print_json`.
 
 Every option is declared here once. Options that take numbers use
 :class:`~parastiff.cli.argparser.NumbersOption`, so their value may start with a
@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import argparse
 
+from ... import conventions
 from ...builtin import DEFAULT_MODEL
+from ...reports.jsonout import print_json
 from ..argparser import NumbersOption
-from ..jsonout import print_json
 from ..parsing import GRAVITY_ALONE
 
-DEFAULT_WRENCH = "0,0,-1,0,0,0"
+DEFAULT_WRENCH = ",".join(f"{v:g}" for v in conventions.DEFAULT_WRENCH)  # "0,0,-1,0,0,0"
 """The wrench of every subcommand unless --wrench is given: 1 N downwards [N, N m]."""
 
 POSE_HELP = (

@@ -10,8 +10,8 @@ from typing import Any
 from ...conventions import PLANES, POSE_COORDINATES
 from ...conventions import POSE_UNITS as UNITS
 from ...errors import InvalidInputError
+from ...reports.jsonout import NO_REGULAR_POSE, ZERO_WRENCH_VWI, undefined
 from ..argparser import NumbersOption
-from ..jsonout import NO_REGULAR_POSE, ZERO_WRENCH_VWI, undefined
 from ..parsing import parse_gravity, parse_number, parse_payload, parse_vector
 from .common import add_model_argument, add_wrench_argument, print_json
 

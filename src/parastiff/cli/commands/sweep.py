@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING, Any
 from ...builtin import DEFAULT_MODEL
 from ...conventions import POSE_COORDINATES
 from ...errors import InvalidInputError, ParastiffError
+from ...reports.jsonout import undefined, vwi_reason
 from ..argparser import NumbersOption
-from ..jsonout import undefined, vwi_reason
 from ..parsing import check_count, parse_count, parse_number, parse_pose, parse_vector
 from .common import add_pose_argument, add_wrench_argument, print_json
 
