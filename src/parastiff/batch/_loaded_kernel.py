@@ -34,6 +34,7 @@ import numba
 import numpy as np
 
 from ._compiled_kernels import (
+    BLOCK,
     FAST_MATH,
     FLOAT_MAX,
     K_,
@@ -52,12 +53,10 @@ from ._compiled_kernels import (
     _lower,
 )
 from .kernel_numba import select_threading_layer
+from .status import NONFINITE, OK, SINGULAR, UNREACHABLE, UNSTABLE
 
 THREADING_LAYER = select_threading_layer()
 
-OK, UNREACHABLE, SINGULAR, NONFINITE, UNSTABLE = 0, 1, 2, 4, 5
-BLOCK = 2048
-"""Poses per task of the parallel loop (a multiple of SUB)."""
 
 # Segments of the scratch vector beyond the unloaded kernel's (each SUB doubles long).
 W_ = N_SEG  # W + W_g (6) [N, N m]

@@ -38,12 +38,9 @@ from .analyze import _solved, as_poses, require_finite
 from .closure import solve_free_coordinates
 from .geometry import BatchGeometry
 from .inputs import positive_int, real_vector
-from .status import OK, UNREACHABLE
+from .status import OK, UNREACHABLE, UNSTABLE
 
 Array = NDArray[np.float64]
-
-UNSTABLE = 5
-"""Status of a pose whose loaded K_T has a symmetric part that is not positive definite (past a limit point)."""
 
 
 @dataclass(frozen=True, eq=False)

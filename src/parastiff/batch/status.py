@@ -12,5 +12,7 @@ UNDECIDED = 3
 """Internal: the numba kernel's bounds could not decide singularity; settled exactly afterwards."""
 NONFINITE = 4
 """Internal: the numba kernel found a NaN or infinite pose coordinate; the call is rejected."""
+UNSTABLE = 5
+"""The loaded batch: reachable and regular, but the symmetric part of K_T is not positive definite (past a limit point)."""
 
-NAMES = {OK: "ok", UNREACHABLE: "unreachable", SINGULAR: "singular"}
+NAMES = {OK: "ok", UNREACHABLE: "unreachable", SINGULAR: "singular", UNSTABLE: "unstable"}
