@@ -186,3 +186,44 @@ def test_the_cycle_check_catches_a_cycle_through_a_function_import(tmp_path, mon
     (fake / "cli" / "main.py").write_text("from ..inspector import server\n")
     monkeypatch.setattr(sys.modules[__name__], "PACKAGE", fake)
     assert import_cycles(fake) == [["cli", "inspector", "cli"]]
+
+
+def layer_rows() -> dict[str, str]:
+    """Layer name -> its row of the "What each layer holds" table (the layer's first word(s), before any parenthesis)."""
+    text = DOC.read_text(encoding="utf-8").split("What each layer holds:", 1)[1]
+    rows = {}
+    for line in text.strip().split("\n\n", 1)[0].splitlines()[2:]:
+        layer, rest = line.strip().strip("|").split("|", 1)
+        rows[layer.split("(")[0].strip()] = rest
+    return rows
+
+
+def unnamed_modules() -> list[str]:
+    """Modules that the row of their layer does not name (as `name.py`, `folder/name.py` or a `folder/*.py` glob)."""
+    table, rows = import_table(), layer_rows()
+    missing = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        if path.name == "__init__.py" and path.parent != PACKAGE:
+            continue
+        module = module_name(path)
+        layer = layer_of(module, table)
+        row = rows.get(layer or "", "")
+        relative = path.relative_to(PACKAGE).as_posix()
+        names = re.findall(r"`([^`]+\.py)`", row)
+        if not any(relative == n or relative.endswith("/" + n) or n == path.name or Path(relative).match(n) for n in names):
+            missing.append(f"{relative} (layer {layer})")
+    return missing
+
+
+def test_the_document_names_every_module_in_the_row_of_its_layer():
+    assert unnamed_modules() == []
+
+
+def test_a_module_the_document_does_not_name_is_reported(tmp_path, monkeypatch):
+    fake = tmp_path / "src" / "parastiff"
+    (fake / "stiffness").mkdir(parents=True)
+    (fake / "stiffness" / "__init__.py").write_text("")
+    (fake / "stiffness" / "assembly.py").write_text("")  # named in the stiffness row
+    (fake / "stiffness" / "unheard_of.py").write_text("")
+    monkeypatch.setattr(sys.modules[__name__], "PACKAGE", fake)
+    assert unnamed_modules() == ["stiffness/unheard_of.py (layer stiffness)"]
