@@ -27,6 +27,7 @@ import shutil
 import pytest
 
 import parastiff
+from parastiff.builtin import models_dir
 
 
 def require_module(name: str, hint: str) -> object:
@@ -49,6 +50,33 @@ def require_program(name: str, hint: str) -> str:
             pytest.fail(message)
         pytest.skip(message)
     return path
+
+
+@pytest.fixture(scope="session")
+def paper_text() -> str:
+    """The built-in paper 6-SPS's URDF text."""
+    return (models_dir() / "paper_6sps.urdf").read_text()
+
+
+@pytest.fixture(scope="session")
+def ups_text() -> str:
+    """The built-in 6-UPS hexapod's URDF text."""
+    return (models_dir() / "hexapod_6ups.urdf").read_text()
+
+
+@pytest.fixture(scope="session")
+def fe():
+    """The FE cross-check package (OpenSeesPy underneath)."""
+    require_module("openseespy.opensees", "install it with `pip install parastiff[fe]` and Debian's libblas3 liblapack3")
+    from parastiff import fe
+
+    return fe
+
+
+@pytest.fixture
+def meshcat():
+    """The meshcat module (the viewer's optional dependency)."""
+    return require_module("meshcat", "pip install parastiff[viewer]")
 
 
 @pytest.fixture(scope="session")

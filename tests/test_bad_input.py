@@ -11,17 +11,6 @@ import pytest
 
 import parastiff
 from parastiff import load_mechanism_from_string
-from parastiff.builtin import models_dir
-
-
-@pytest.fixture(scope="module")
-def paper_text() -> str:
-    return (models_dir() / "paper_6sps.urdf").read_text()
-
-
-@pytest.fixture(scope="module")
-def ups_text() -> str:
-    return (models_dir() / "hexapod_6ups.urdf").read_text()
 
 
 def test_malformed_xml(paper_text):

@@ -18,18 +18,8 @@ from parastiff.conventions import POSE_COORDINATES
 from parastiff.paper import TABLE2
 from parastiff.stiffness import analyze_limb_sets
 
-from .conftest import require_module
-
 AGREE = 1e-9
 MODELS = sorted((Path(__file__).resolve().parents[1] / "models").glob("*.urdf"))
-
-
-@pytest.fixture(scope="module")
-def fe():
-    require_module("openseespy.opensees", "install it with `pip install parastiff[fe]` and Debian's libblas3 liblapack3")
-    from parastiff import fe
-
-    return fe
 
 
 @pytest.mark.parametrize("case", TABLE2, ids=lambda c: f"pose{c.number}")

@@ -6,19 +6,9 @@ import pytest
 
 from parastiff.paper import TABLE2
 
-from .conftest import require_module
-
 pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
 
 AGREE = 1e-9  # same linear problem in both models: rounding only (see test_fe_agreement)
-
-
-@pytest.fixture(scope="module")
-def fe():
-    require_module("openseespy.opensees", "install it with `pip install parastiff[fe]` and Debian's libblas3 liblapack3")
-    from parastiff import fe
-
-    return fe
 
 
 @pytest.mark.parametrize("element", ["beam", "truss"])

@@ -19,7 +19,6 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.builtin import models_dir
 from parastiff.cli.main import main
 
 # K of the same geometry loaded two ways: the same numbers through different
@@ -30,11 +29,6 @@ POSE = [0.01, -0.02, 0.44, 0.05, -0.04, 0.1]
 
 def relative(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.linalg.norm(a - b) / np.linalg.norm(b))
-
-
-@pytest.fixture(scope="module")
-def ups_text() -> str:
-    return (models_dir() / "hexapod_6ups.urdf").read_text()
 
 
 @pytest.fixture(scope="module")

@@ -24,8 +24,6 @@ import pytest
 
 from parastiff.cli.main import main
 
-from .conftest import require_module
-
 POSE = "0,0,0.43,pi/9,pi/9,0"
 WRENCH = "1,1,-1,1,1,1"
 STOP_TIMEOUT = (
@@ -35,9 +33,7 @@ PID_LINE = re.compile(r"Meshcat server pid (\d+)")
 LISTEN = "0A"  # TCP state "listening" in /proc/net/tcp and tcp6
 
 
-@pytest.fixture(autouse=True)
-def meshcat():
-    return require_module("meshcat", "pip install parastiff[viewer]")
+pytestmark = pytest.mark.usefixtures("meshcat")  # every test here needs Meshcat (conftest.py)
 
 
 def gone(pid: int, timeout: float = STOP_TIMEOUT) -> bool:

@@ -24,7 +24,6 @@ import pytest
 
 from parastiff.cli.main import main
 
-from .conftest import require_module
 from .test_viewer_cli import POSE, STOP_TIMEOUT, gone, listening_sockets, still_listening
 
 LOOPBACK_HEX = "0100007F"  # 127.0.0.1 as /proc/net/tcp writes it (host byte order, little-endian machine)
@@ -34,9 +33,7 @@ NOT_LOCAL = "203.0.113.7"  # TEST-NET-3 (RFC 5737): never an address of this mac
 START_TIMEOUT = 120.0  # [s] a loaded, shared machine; a start takes ~1 s here
 
 
-@pytest.fixture(autouse=True)
-def meshcat():
-    return require_module("meshcat", "pip install parastiff[viewer]")
+pytestmark = pytest.mark.usefixtures("meshcat")  # every test here needs Meshcat (conftest.py)
 
 
 def web_port(url: str) -> int:
