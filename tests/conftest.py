@@ -52,6 +52,19 @@ def require_program(name: str, hint: str) -> str:
     return path
 
 
+def python_stacks(pid: int) -> str:
+    """Every thread's Python stack of process ``pid`` (py-spy, from the test extra), for the message of a test that timed out."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    spy = Path(sys.executable).with_name("py-spy")
+    if not spy.exists():
+        return "(py-spy is not installed: no stacks)"
+    done = subprocess.run([str(spy), "dump", "--pid", str(pid)], capture_output=True, text=True, timeout=60)
+    return (done.stdout + done.stderr).strip()
+
+
 @pytest.fixture(scope="session")
 def paper_text() -> str:
     """The built-in paper 6-SPS's URDF text."""

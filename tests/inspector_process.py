@@ -23,9 +23,11 @@ from typing import Any
 
 import psutil
 
+from .conftest import python_stacks
+
 SRC = Path(__file__).resolve().parents[1] / "src"
 START_TIMEOUT = 90.0  # [s] loading, the Meshcat server and the batch kernel's compilation on a shared 2-core machine
-STOP_TIMEOUT = 20.0  # [s]
+STOP_TIMEOUT = 60.0  # [s] a bound on a hang, not a speed: a stop takes ~0.3 s, more on a machine loaded by parallel suites
 
 
 class InspectorProcess:
@@ -82,10 +84,11 @@ class InspectorProcess:
             self.process.send_signal(sig)
         try:
             return self.process.wait(timeout=STOP_TIMEOUT)
-        except subprocess.TimeoutExpired:
+        except subprocess.TimeoutExpired as exc:
+            stacks = python_stacks(self.process.pid)
             os.killpg(self.process.pid, signal.SIGKILL)
             self.process.wait()
-            raise
+            raise AssertionError(f"the process did not stop in {STOP_TIMEOUT:g} s after signal {sig}; its stacks:\n{stacks}") from exc
 
     def output(self) -> tuple[str, str]:
         """What the process printed (stdout after the first line, stderr); call after it stopped."""

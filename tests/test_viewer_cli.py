@@ -24,6 +24,8 @@ import pytest
 
 from parastiff.cli.main import main
 
+from .conftest import python_stacks
+
 POSE = "0,0,0.43,pi/9,pi/9,0"
 WRENCH = "1,1,-1,1,1,1"
 STOP_TIMEOUT = (
@@ -184,7 +186,10 @@ def test_signal_stops_the_server(sig, status):
         sockets = listening_sockets(pid)
         assert served in {port for _, _, port in sockets.values()}, sockets
         os.kill(proc.pid, sig)
-        assert proc.wait(timeout=STOP_TIMEOUT) == status
+        try:
+            assert proc.wait(timeout=STOP_TIMEOUT) == status
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"parastiff view did not stop in {STOP_TIMEOUT:g} s after {sig!r}; its stacks:\n{python_stacks(proc.pid)}")
     finally:
         if proc.poll() is None:
             os.killpg(proc.pid, signal.SIGKILL)
