@@ -67,7 +67,7 @@ def main() -> None:
     for label, fn in (
         ("analyze_many (unloaded)", lambda: analyze_many(mech, poses, wrench)),
         ("  the same with K and the leg forces", lambda: analyze_many(mech, poses, wrench, stiffness=True, forces=True)),
-        ("analyze_many_loaded (gravity, payload)", lambda: analyze_many_loaded(geometry, poses, wrench)),
+        ("analyze_many_loaded (gravity, payload)", lambda: analyze_many_loaded(geometry, poses, wrench, stiffness=True)),
         ("  the same without K_T (stiffness=False)", lambda: analyze_many_loaded(geometry, poses, wrench, stiffness=False)),
     ):
         median, low, high, cpu = timed(fn, args.repeat)

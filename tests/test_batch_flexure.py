@@ -70,7 +70,7 @@ def test_batched_flexure_legs_agree_with_the_single_pose_path(case: str, backend
         ref = cfg.analyze(WRENCH)
         assert rel(out.stiffness[i], ref.stiffness_matrix) <= AGREEMENT
         assert rel(out.deflection[i], ref.deflection) <= AGREEMENT
-        assert rel(out.forces[i], ref.limb_forces) <= AGREEMENT
+        assert rel(out.forces[i], ref.forces) <= AGREEMENT
         assert abs(out.vwi[i] - ref.vwi) <= AGREEMENT * ref.vwi
 
 

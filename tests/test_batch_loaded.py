@@ -42,7 +42,7 @@ def test_the_batch_agrees_with_the_single_pose_path(name: str) -> None:
     # The same formulas; the statics by two routes (closed form here, Pinocchio's closures there):
     # measured 1e-13 at worst, asserted 1e-10 (the task's bound).
     mech = parastiff.load(name)
-    res = analyze_many_loaded(mech, mech.home_pose.as_vector() + OFFSETS, WRENCH, gravity=True, payload=PAYLOAD)
+    res = analyze_many_loaded(mech, mech.home_pose.as_vector() + OFFSETS, WRENCH, gravity=True, payload=PAYLOAD, stiffness=True)
     assert (res.status == OK).all()
     for p in range(len(res)):
         one = analyze_loaded(mech.at(res.poses[p]), WRENCH, gravity=True, payload=PAYLOAD)
@@ -59,7 +59,7 @@ def test_gravity_alone_through_the_legs_masses(name: str) -> None:
     # shares mu = (q + m L) / L against Pinocchio's closures (1e-10 of the largest force).
     mech = parastiff.load(name)
     poses = mech.home_pose.as_vector() + OFFSETS
-    res = analyze_many_loaded(mech, poses, np.zeros(6), gravity=[1.0, -2.0, -9.5])
+    res = analyze_many_loaded(mech, poses, np.zeros(6), gravity=[1.0, -2.0, -9.5], stiffness=True)
     for p in range(len(res)):
         one = analyze_loaded(mech.at(res.poses[p]), np.zeros(6), gravity=[1.0, -2.0, -9.5])
         assert relative(res.forces[p], one.forces_gravity) < 1e-10
@@ -69,7 +69,7 @@ def test_gravity_alone_through_the_legs_masses(name: str) -> None:
 def test_weightless_and_unreachable_poses() -> None:
     mech = parastiff.load("paper_6sps")
     poses = np.vstack([mech.home_pose.as_vector(), [0.0, 0.0, 0.9, 0.0, 0.0, 0.0]])
-    res = analyze_many_loaded(mech, poses, WRENCH, gravity=None)
+    res = analyze_many_loaded(mech, poses, WRENCH, gravity=None, stiffness=True)
     assert res.status.tolist() == [OK, UNREACHABLE]
     assert np.isnan(res.tangent_stiffness[1]).all() and np.isnan(res.safety_factors[1]).all()
     one = analyze_loaded(mech.home(), WRENCH)
@@ -80,7 +80,7 @@ def test_a_load_past_the_limit_point_is_unstable_not_a_number() -> None:
     # A compression of the order of E A (far past yield, a geometric statement): the geometric
     # stiffness -|t|/L cancels the elastic E A/L sideways and K_T's symmetric part loses definiteness.
     mech = parastiff.load("paper_6sps")
-    res = analyze_many_loaded(mech, mech.home_pose.as_vector()[None], [0.0, 0.0, -5e10, 0.0, 0.0, 0.0], gravity=None)
+    res = analyze_many_loaded(mech, mech.home_pose.as_vector()[None], [0.0, 0.0, -5e10, 0.0, 0.0, 0.0], gravity=None, stiffness=True)
     assert res.status[0] == UNSTABLE and res.over_limit[0]
 
 
@@ -97,14 +97,14 @@ def test_nan_poses_are_refused_with_their_row() -> None:
     poses = np.tile(mech.home_pose.as_vector(), (3, 1))
     poses[2, 4] = np.inf
     with pytest.raises(InvalidInputError, match="row 2"):
-        analyze_many_loaded(mech, poses)
+        analyze_many_loaded(mech, poses, stiffness=True)
 
 
 def test_without_the_tangent_stiffness_the_rest_is_the_same() -> None:
     # K_T left out: the same kernel, the same arithmetic for the rest (bit for bit).
     mech = parastiff.load("machining_hexapod")
     poses = mech.home_pose.as_vector() + OFFSETS
-    full = analyze_many_loaded(mech, poses, WRENCH, payload=PAYLOAD)
+    full = analyze_many_loaded(mech, poses, WRENCH, payload=PAYLOAD, stiffness=True)
     lean = analyze_many_loaded(mech, poses, WRENCH, payload=PAYLOAD, stiffness=False)
     assert lean.tangent_stiffness is None
     for name in ("status", "forces", "safety_factors", "deflection"):
@@ -153,8 +153,8 @@ def test_an_odd_number_of_legs() -> None:
     mech = parastiff.load("machining_hexapod")
     loaded = loaded_geometry(mech, payload=PAYLOAD)
     poses = mech.home_pose.as_vector() + OFFSETS
-    six = analyze_many_loaded(loaded, poses, WRENCH)
-    seven = analyze_many_loaded(_split_first_leg(loaded), poses, WRENCH)
+    six = analyze_many_loaded(loaded, poses, WRENCH, stiffness=True)
+    seven = analyze_many_loaded(_split_first_leg(loaded), poses, WRENCH, stiffness=True)
     assert (six.status == OK).all() and (seven.status == OK).all()
     assert relative(seven.tangent_stiffness, six.tangent_stiffness) < 1e-12
     assert relative(seven.deflection, six.deflection) < 1e-12
@@ -165,10 +165,10 @@ def test_an_odd_number_of_legs() -> None:
 
 def test_the_mechanism_offers_the_loaded_batch_and_its_ok_mask() -> None:
     # Mechanism.analyze_many_loaded is the function on the same inputs: the same numbers, bit for bit
-    # (one kernel, one process); ok is status 0, as BatchResult.ok.
+    # (one kernel, one process); ok is status 0, as StiffnessBatchResult.ok.
     mech = parastiff.load("paper_6sps")
     poses = np.vstack([mech.home_pose.as_vector() + OFFSETS, [0.0, 0.0, 0.9, 0.0, 0.0, 0.0]])
-    by_method = mech.analyze_many_loaded(poses, WRENCH, gravity=True, payload=PAYLOAD)
-    by_function = analyze_many_loaded(mech, poses, WRENCH, gravity=True, payload=PAYLOAD)
+    by_method = mech.analyze_many_loaded(poses, WRENCH, gravity=True, payload=PAYLOAD, stiffness=True)
+    by_function = analyze_many_loaded(mech, poses, WRENCH, gravity=True, payload=PAYLOAD, stiffness=True)
     np.testing.assert_array_equal(by_method.forces, by_function.forces)
     assert by_method.ok.tolist() == [True, True, True, False] and (by_method.ok == (by_method.status == OK)).all()

@@ -31,7 +31,7 @@ def test_the_safety_factor_map_is_the_loaded_batch(tmp_path, capsys) -> None:  #
     payload = Payload(50.0, np.array([0.0, 0.0, 0.05]))
     wrench = np.array([0.0, 0.0, -2e4, 0.0, 0.0, 0.0])
     m = index_map(mech, "safety_factor", "xy", [-0.05, 0.05, -0.05, 0.05], 7, wrench, gravity=True, payload=payload)
-    res = analyze_many_loaded(mech, m.poses.reshape(-1, 6), wrench, gravity=True, payload=payload)
+    res = analyze_many_loaded(mech, m.poses.reshape(-1, 6), wrench, gravity=True, payload=payload, stiffness=True)
     np.testing.assert_array_equal(m.vwi.ravel(), res.safety_factor)  # the same numbers, reshaped
     out = tmp_path / "sf"
     args = ["map", "paper_6sps", "--index", "safety_factor", "--gravity", "--payload", "50,0,0,0.05", "--wrench", "0,0,-2e4,0,0,0"]

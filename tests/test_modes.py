@@ -143,7 +143,7 @@ def test_a_payload_lowers_the_frequencies_and_gravity_uses_the_loaded_tangent_st
     assert (np.array(carried) < np.array(bare)).all()
     loaded = cfg.modes(payload=payload, gravity=True)
     k_t = cfg.analyze_loaded(np.zeros(6), gravity=True, payload=payload).tangent_stiffness_symmetric
-    np.testing.assert_allclose(loaded.modal.stiffness, k_t, rtol=0, atol=0)
+    np.testing.assert_allclose(loaded.modal.stiffness_matrix, k_t, rtol=0, atol=0)
     assert loaded.loaded and not np.allclose(loaded.frequencies, carried, rtol=1e-12, atol=0)
 
 
@@ -199,16 +199,16 @@ def test_repeated_frequencies_get_the_same_shapes_whatever_basis_lapack_returns(
     from parastiff.stiffness.modal import canonical_repeated_modes, generalized_modes
 
     modal = parastiff.load(name).home().modes().modal
-    values, shapes = generalized_modes(modal.stiffness, modal.mass)
+    values, shapes = generalized_modes(modal.stiffness_matrix, modal.mass_matrix)
     assert abs(values[1] - values[0]) <= 1e-12 * values[1] and abs(values[5] - values[4]) <= 1e-12 * values[5]
     for angle in (0.3, 2.0, -1.1):
         c, s = np.cos(angle), np.sin(angle)
         turn = np.eye(6)
         turn[0:2, 0:2] = turn[4:6, 4:6] = [[c, -s], [s, c]]
-        turned = canonical_repeated_modes(values, shapes @ turn, modal.mass)
+        turned = canonical_repeated_modes(values, shapes @ turn, modal.mass_matrix)
         assert np.abs(turned - shapes).max() <= 1e-12 * np.abs(shapes).max()
     assert modal.dominant_motions[:2] == ("x translation", "y translation")
-    assert np.abs(shapes.T @ modal.mass @ shapes - np.eye(6)).max() < 1e-12  # still M-orthonormal
-    assert np.abs(shapes.T @ modal.stiffness @ shapes - np.diag(values)).max() < 1e-12 * values.max()  # still modes
-    batch = canonical_repeated_modes(np.stack([values, values]), np.stack([shapes @ turn, shapes]), modal.mass)
+    assert np.abs(shapes.T @ modal.mass_matrix @ shapes - np.eye(6)).max() < 1e-12  # still M-orthonormal
+    assert np.abs(shapes.T @ modal.stiffness_matrix @ shapes - np.diag(values)).max() < 1e-12 * values.max()  # still modes
+    batch = canonical_repeated_modes(np.stack([values, values]), np.stack([shapes @ turn, shapes]), modal.mass_matrix)
     assert np.abs(batch - shapes).max() <= 1e-12 * np.abs(shapes).max()  # the same for a stack of configurations

@@ -150,7 +150,7 @@ def test_the_batch_gives_the_single_pose_results(design, offset_list, wrench):
         assert relative(batch.stiffness[i], single.stiffness_matrix) < BATCH
         assert relative(batch.deflection[i], single.deflection) < BATCH
         assert abs(batch.vwi[i] - single.vwi) <= BATCH * abs(single.vwi)
-        assert relative(batch.forces[i], single.limb_forces) < BATCH
+        assert relative(batch.forces[i], single.forces) < BATCH
 
 
 @pytest.mark.slow  # a long property run (the first property stays in the daily loop)

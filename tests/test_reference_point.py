@@ -162,7 +162,7 @@ def test_configuration_about_a_point_matches_the_direct_analysis(paper_mech, pos
     assert np.array_equal(res.wrench, np.asarray(wrench, dtype=float))
     assert res.vwi == pytest.approx(direct.vwi, rel=SOLVE_RTOL)
     assert res.condition_number == pytest.approx(direct.condition_number, rel=1e-10)
-    assert rel(res.limb_forces, direct.limb_forces) < SOLVE_RTOL
+    assert rel(res.forces, direct.forces) < SOLVE_RTOL
     assert res.strain_energy_total == pytest.approx(0.5 * float(res.wrench @ res.deflection), rel=1e-10)
 
 

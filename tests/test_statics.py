@@ -43,7 +43,7 @@ def test_a_payload_on_massless_legs_loads_them_as_the_stiffness_model_says(name:
     payload = Payload(12.0, np.array([0.02, -0.01, 0.05]), np.diag([0.2, 0.3, 0.4]))
     load = solve_gravity_statics(cfg, payload=payload)
     wrench = weight_wrench(cfg, payload, np.array([0.0, 0.0, -9.81]))
-    expected = cfg.analyze(wrench).limb_forces
+    expected = cfg.analyze(wrench).forces
     assert load.statically_determinate
     np.testing.assert_allclose(load.weight_wrench, wrench, rtol=0, atol=1e-12 * np.abs(wrench).max())
     np.testing.assert_allclose(load.limb_tensions, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
@@ -60,7 +60,7 @@ def test_the_spherical_model_with_us_limbs() -> None:
     cfg = mech.home()
     payload = Payload(5.0, np.array([0.03, 0.01, 0.02]))
     load = solve_gravity_statics(cfg, payload=payload)
-    expected = cfg.analyze(weight_wrench(cfg, payload, np.array([0.0, 0.0, -9.81]))).limb_forces
+    expected = cfg.analyze(weight_wrench(cfg, payload, np.array([0.0, 0.0, -9.81]))).forces
     assert load.statically_determinate
     assert np.isnan(load.actuator_forces[0]) and mech.limbs[0].type == "US"
     np.testing.assert_allclose(load.limb_tensions, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
@@ -82,7 +82,7 @@ def test_any_gravity_vector_scales_the_load() -> None:
     payload = Payload(3.0)
     down = solve_gravity_statics(cfg, payload=payload)
     sideways = solve_gravity_statics(cfg, gravity=[9.81, 0.0, 0.0], payload=payload)
-    expected = cfg.analyze(weight_wrench(cfg, payload, np.array([9.81, 0.0, 0.0]))).limb_forces
+    expected = cfg.analyze(weight_wrench(cfg, payload, np.array([9.81, 0.0, 0.0]))).forces
     np.testing.assert_allclose(sideways.limb_tensions, expected, rtol=0, atol=1e-9 * np.abs(expected).max())
     assert not np.allclose(down.limb_tensions, sideways.limb_tensions)
 

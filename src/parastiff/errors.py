@@ -8,7 +8,9 @@ act on them without reading the message.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import warnings
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 __all__ = [
     "ParastiffError",
@@ -243,3 +245,36 @@ class ModelRepairWarning(ParastiffWarning):
 
 class VisualGeometryWarning(ParastiffWarning):
     """Part of a model's visual geometry cannot be drawn (a mesh not found...); primitives stand in for it."""
+
+
+def renamed_names(module: str, renames: Mapping[str, str], namespace: Mapping[str, Any]) -> Callable[[str], Any]:
+    """A module ``__getattr__`` that still answers the old names of ``renames`` (old -> new), with a DeprecationWarning.
+
+    The old names keep working for one release; the warning names the new one.
+    """
+
+    def __getattr__(name: str) -> Any:
+        if name in renames:
+            warnings.warn(
+                f"{module}.{name} is now {renames[name]}; the old name will be removed in the next release",
+                DeprecationWarning,
+                stacklevel=2,
+            )
+            return namespace[renames[name]]
+        raise AttributeError(f"module {module!r} has no attribute {name!r}")
+
+    return __getattr__
+
+
+def renamed_argument_default(what: str, old: object, new: object) -> None:
+    """Warn that the default of ``what`` changes from ``old`` to ``new`` in the next release (it is still ``old``)."""
+    warnings.warn(
+        f"{what} defaults to {old!r} in this release and to {new!r} in the next one: give it explicitly",
+        DeprecationWarning,
+        stacklevel=3,
+    )
+
+
+def warn_renamed(old: str, new: str) -> None:
+    """Warn that attribute ``old`` (``Class.name``) is now ``new``; the old name works for one release."""
+    warnings.warn(f"{old} is now {new}; the old name will be removed in the next release", DeprecationWarning, stacklevel=3)

@@ -17,14 +17,21 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
+from ..errors import renamed_names
 from . import status
 from .geometry import BatchGeometry
 
 if TYPE_CHECKING:
     from .analyze import BACKENDS, analyze_many, as_poses, evaluate
-    from .results import BatchResult
+    from .results import StiffnessBatchResult
 else:
-    _LAZY = {"BACKENDS": ".analyze", "analyze_many": ".analyze", "as_poses": ".analyze", "evaluate": ".analyze", "BatchResult": ".results"}
+    _LAZY = {
+        "BACKENDS": ".analyze",
+        "analyze_many": ".analyze",
+        "as_poses": ".analyze",
+        "evaluate": ".analyze",
+        "StiffnessBatchResult": ".results",
+    }
 
     def __getattr__(name: str) -> Any:
         """The analysis' names, imported on first use: the single-pose path needs only the closure and geometry."""
@@ -32,7 +39,11 @@ else:
             value = getattr(importlib.import_module(_LAZY[name], __name__), name)
             globals()[name] = value
             return value
+        if name == "BatchResult":  # the old name, for one release
+            return renamed_names(
+                __name__, {"BatchResult": "StiffnessBatchResult"}, {"StiffnessBatchResult": __getattr__("StiffnessBatchResult")}
+            )(name)
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-__all__ = ["BACKENDS", "BatchGeometry", "BatchResult", "analyze_many", "as_poses", "evaluate", "status"]
+__all__ = ["BACKENDS", "BatchGeometry", "StiffnessBatchResult", "analyze_many", "as_poses", "evaluate", "status"]

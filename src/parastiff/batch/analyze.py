@@ -17,7 +17,7 @@ from .inputs import callback, coordinate_names, flag, positive_int, positive_rea
 from .inputs import name as choose
 from .kernel_numpy import evaluate_numpy
 from .memory import require_memory, required_bytes
-from .results import BatchResult, empty_outputs
+from .results import StiffnessBatchResult, empty_outputs
 from .status import NONFINITE, OK, UNDECIDED, UNREACHABLE
 
 if TYPE_CHECKING:
@@ -142,7 +142,7 @@ def analyze_many(
     parallel: bool = True,
     chunk_size: int = 1 << 22,
     progress: Callable[[int, int], Any] | None = None,
-) -> BatchResult:
+) -> StiffnessBatchResult:
     """Stiffness, deflection and VWI of N platform poses under one wrench.
 
     The batched path closes every loop in closed form (B_i = p + R b_i) and
@@ -231,7 +231,7 @@ def analyze_many(
         if progress is not None:
             progress(stop, n)
     merged = {key: read_only_view(values) for key, values in outputs.items()}
-    return BatchResult(
+    return StiffnessBatchResult(
         poses=read_only_view(completed),
         wrench=read_only_view(w),
         status=merged["status"],

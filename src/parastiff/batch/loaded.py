@@ -145,7 +145,7 @@ class LoadedBatchResult:
 
     @property
     def ok(self) -> NDArray[np.bool_]:
-        """Mask of reachable, regular and stable poses (status 0), as :attr:`BatchResult.ok`."""
+        """Mask of reachable, regular and stable poses (status 0), as :attr:`StiffnessBatchResult.ok`."""
         return self.status == OK
 
     @property
@@ -163,7 +163,7 @@ def evaluate_loaded(
     poses: ArrayLike,
     wrench: ArrayLike = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
     *,
-    stiffness: bool = True,
+    stiffness: bool = False,
     solve: Sequence[str] | None = None,
     chunk_size: int = 1 << 20,
 ) -> LoadedBatchResult:

@@ -3,18 +3,19 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import renamed_names
 from .status import OK, SINGULAR, UNREACHABLE
 
 Array = NDArray[np.float64]
 
 
 @dataclass(frozen=True, eq=False)
-class BatchResult:
+class StiffnessBatchResult:
     """Stiffness of N poses under one wrench.
 
     Attributes:
@@ -90,3 +91,7 @@ def empty_outputs(n_pose: int, n_limb: int, stiffness: bool = False, forces: boo
     if forces:
         out["forces"] = np.empty((n_pose, n_limb))
     return out
+
+
+if not TYPE_CHECKING:  # the old names, for one release
+    __getattr__ = renamed_names(__name__, {"BatchResult": "StiffnessBatchResult"}, globals())

@@ -12,13 +12,13 @@ from .report import DisplayUnits, format_matrix
 
 if TYPE_CHECKING:
     from .. import Configuration
-    from ..kinematics.loads import LoadedAnalysis
+    from ..kinematics.loads import LoadedResult
     from ..stiffness import ReferencePoint
 
 
 def loaded_analysis(
     cfg: Configuration, wrench: np.ndarray, args: argparse.Namespace, about: ReferencePoint | None = None
-) -> LoadedAnalysis | None:
+) -> LoadedResult | None:
     """The loaded analysis the options ask for, or None when none of them is given (``about``: the --about point, the wrench applied there)."""
     if args.gravity is None and args.payload is None and not args.nonlinear:
         return None
@@ -27,7 +27,7 @@ def loaded_analysis(
     return cfg.analyze_loaded(wrench, gravity=gravity, payload=payload, about=about)
 
 
-def loads_report(loaded: LoadedAnalysis, unit: str = "m") -> str:
+def loads_report(loaded: LoadedResult, unit: str = "m") -> str:
     """Text lines: gravity's load, the leg forces by cause, the sag, the exact equilibrium and K_T."""
     f = DisplayUnits(unit).factor
     length = DisplayUnits(unit).length
@@ -64,7 +64,7 @@ def loads_report(loaded: LoadedAnalysis, unit: str = "m") -> str:
     return "\n".join(lines)
 
 
-def limits_report(loaded: LoadedAnalysis) -> list[str]:
+def limits_report(loaded: LoadedResult) -> list[str]:
     """Text lines: every leg's buckling load, yield force and safety factor (a leg over its limit said in words)."""
     lines = ["leg limits under the total forces:   P_cr [N]      F_y [N]   stress [MPa]   safety factor"]
     for lim, limb in zip(loaded.limits, loaded.external.limbs, strict=True):

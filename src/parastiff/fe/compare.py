@@ -155,7 +155,7 @@ def comparison_of(label: str, analytic: StiffnessResult, fe: FEResult) -> Compar
         fe_deflection=fe.deflection,
         limb_names=names,
         analytic_forces=read_only(np.array([limb.force for limb in analytic.limbs])),
-        fe_forces=fe.limb_forces,
+        fe_forces=fe.forces,
         options=fe.options,
         length_scale=analytic.characteristic_length,
     )

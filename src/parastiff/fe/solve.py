@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import FEAnalysisError
+from ..errors import FEAnalysisError, warn_renamed
 from ..readonly import read_only
 from ..validation import finite_vector
 from .builder import DomainBuilder
@@ -31,7 +31,7 @@ class FEResult:
     Attributes:
         deflection: (dp [m]; dtheta [rad]) of the reference node, base-frame axes.
         limb_names: limb names in the mechanism's order.
-        limb_forces: axial force of each rod [N], tension positive.
+        forces: axial force of each rod [N], tension positive (``limb_forces``: its old name, one release).
         options: the model that produced it.
         nodes, elements: size of the FE model.
 
@@ -39,16 +39,22 @@ class FEResult:
 
     deflection: Vector
     limb_names: tuple[str, ...]
-    limb_forces: Vector
+    forces: Vector
     options: FEOptions
     nodes: int
     elements: int
+
+    @property
+    def limb_forces(self) -> Vector:
+        """Deprecated name of :attr:`forces` (one release)."""
+        warn_renamed("FEResult.limb_forces", "forces")
+        return self.forces
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready mapping (SI)."""
         return {
             "deflection": self.deflection.tolist(),
-            "limb_forces": dict(zip(self.limb_names, self.limb_forces.tolist(), strict=True)),
+            "limb_forces": dict(zip(self.limb_names, self.forces.tolist(), strict=True)),
             "model": self.options.describe(),
             "nodes": self.nodes,
             "elements": self.elements,
@@ -92,7 +98,7 @@ def solve_geometry(geometry: FEGeometry, wrench: ArrayLike, options: FEOptions |
         return FEResult(
             deflection=read_only(deflection),
             limb_names=tuple(limb.name for limb in geometry.limbs),
-            limb_forces=read_only(forces),
+            forces=read_only(forces),
             options=options,
             nodes=builder.node_count,
             elements=builder.element_count,

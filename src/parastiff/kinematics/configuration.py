@@ -25,10 +25,10 @@ from .limb_batch import LimbBatch
 if TYPE_CHECKING:
     from ..payload import Payload
     from .limb import Limb
-    from .loads import LoadCurve, LoadedAnalysis
+    from .loads import LoadCurve, LoadedResult
     from .mass_matrix import MassMatrix
     from .mechanism import Mechanism
-    from .modes import Modes
+    from .modes import ModesResult
 
 Matrix = NDArray[np.float64]
 
@@ -346,7 +346,7 @@ class Configuration:
         gravity: ArrayLike | bool | None = None,
         payload: Payload | None = None,
         about: str | ArrayLike | ReferencePoint | None = None,
-    ) -> LoadedAnalysis:
+    ) -> LoadedResult:
         """The response to ``wrench`` with gravity and a payload: static load, sag, exact equilibrium, K_T (about P or ``about``).
 
         See :func:`parastiff.kinematics.loads.analyze_loaded`.
@@ -369,7 +369,7 @@ class Configuration:
 
         return mass_matrix(self, payload, leg_inertia)
 
-    def modes(self, payload: Payload | None = None, gravity: ArrayLike | bool | None = None, leg_inertia: bool = True) -> Modes:
+    def modes(self, payload: Payload | None = None, gravity: ArrayLike | bool | None = None, leg_inertia: bool = True) -> ModesResult:
         """The six natural frequencies [Hz] and mode shapes on the elastic legs; see :mod:`.modes`."""
         from .modes import configuration_modes
 

@@ -16,7 +16,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..batch.geometry import BatchGeometry
 from ..batch.loaded import LoadedBatchResult, LoadedGeometry, evaluate_loaded
-from ..errors import InvalidInputError
+from ..errors import InvalidInputError, renamed_argument_default
 from ..payload import Payload, gravity_vector
 from ..readonly import read_only
 from ..stiffness.buckling_curve import padded_coefficients
@@ -120,7 +120,7 @@ def analyze_many_loaded(
     *,
     gravity: ArrayLike | bool | None = True,
     payload: Payload | None = None,
-    stiffness: bool = True,
+    stiffness: bool | None = None,
     solve: Sequence[str] | None = None,
     chunk_size: int = 1 << 20,
 ) -> LoadedBatchResult:
@@ -132,7 +132,8 @@ def analyze_many_loaded(
         wrench: W = (F [N]; M [N m]) at the reference point, base axes, fixed in the base.
         gravity: True (9.81 m/s^2 along -z), a vector [m/s^2], or None/False (weightless).
         payload: carried by the platform.
-        stiffness: also return K_T (N x 6 x 6, 288 bytes a pose); False: ``tangent_stiffness`` is None.
+        stiffness: also return K_T (N x 6 x 6, 288 bytes a pose); False: ``tangent_stiffness`` is None. Not given: True in
+            this release, with a DeprecationWarning; False in the next, as :func:`parastiff.batch.analyze_many`.
         solve: pose coordinates solved from the fixed-length limbs (as ``analyze_many``).
         chunk_size: poses per kernel call.
 
@@ -141,6 +142,9 @@ def analyze_many_loaded(
         InvalidInputError: bad poses, wrench or options; a leg link off its axis.
 
     """
+    if stiffness is None:
+        renamed_argument_default("analyze_many_loaded(stiffness=...)", True, False)
+        stiffness = True
     if isinstance(mech, LoadedGeometry):
         loaded = mech
     else:

@@ -37,7 +37,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import EquilibriumError, InvalidInputError
+from ..errors import EquilibriumError, InvalidInputError, renamed_names
 from ..payload import Payload
 from ..stiffness.buckling_curve import BucklingCurve, buckling_curve
 from ..stiffness.equilibrium import Equilibrium, Legs, PointLoads, solve_equilibrium
@@ -57,7 +57,7 @@ Matrix = NDArray[np.float64]
 
 
 @dataclass(frozen=True)
-class LoadedAnalysis:
+class LoadedResult:
     """The response to an external wrench together with gravity (SI, base axes, about P).
 
     Attributes:
@@ -260,7 +260,7 @@ def analyze_loaded(
     gravity: ArrayLike | bool | None = None,
     payload: Payload | None = None,
     about: str | ArrayLike | ReferencePoint | None = None,
-) -> LoadedAnalysis:
+) -> LoadedResult:
     """The configuration under ``wrench`` (F [N]; M [N m] about P, or about ``about``) and, when asked, gravity.
 
     Args:
@@ -292,7 +292,7 @@ def analyze_loaded(
         forces_gravity = np.array(static.limb_tensions)
         sag = move_twist(np.linalg.solve(k, static.equivalent_wrench), offset)
         loads = gravity_loads(cfg, static)
-    forces_external = np.array(external.limb_forces)
+    forces_external = np.array(external.forces)
     forces_total = forces_external + forces_gravity
     linear = np.array(external.deflection) + sag
     equilibrium = solve_equilibrium(
@@ -307,7 +307,7 @@ def analyze_loaded(
     nonlinear = equilibrium.displacement
     size = float(np.linalg.norm(nonlinear * scale))
     error = float(np.linalg.norm((nonlinear - linear) * scale)) / size if size > 0.0 else 0.0
-    return LoadedAnalysis(
+    return LoadedResult(
         external=external,
         gravity=static,
         forces_external=forces_external,
@@ -353,3 +353,7 @@ def buckling_curves(mech: Mechanism) -> list[BucklingCurve | None]:
         low, high = (limb.home_length, limb.home_length) if stroke is None else stroke
         out.append(buckling_curve(limb.leg, float(low), float(high), limb.name))
     return out
+
+
+if not TYPE_CHECKING:  # the old names, for one release
+    __getattr__ = renamed_names(__name__, {"LoadedAnalysis": "LoadedResult"}, globals())

@@ -30,10 +30,10 @@ from .limb import Limb
 from .limb_batch import LimbBatch, RevoluteSpheres, batch_limbs, revolute_spheres, two_force_limbs
 
 if TYPE_CHECKING:
-    from ..batch import BatchResult
+    from ..batch import StiffnessBatchResult
     from ..batch.loaded import LoadedBatchResult
     from ..payload import Payload
-    from .modes_batch import BatchInertia, FrequencyBatch
+    from .modes_batch import BatchInertia, FrequencyBatchResult
 
 Array = NDArray[np.float64]
 
@@ -226,7 +226,7 @@ class Mechanism:
         """The plain-array description the batched path evaluates (extracted once)."""
         return BatchGeometry.from_mechanism(self)
 
-    def analyze_many(self, poses: ArrayLike, wrench: ArrayLike, **options: Any) -> BatchResult:
+    def analyze_many(self, poses: ArrayLike, wrench: ArrayLike, **options: Any) -> StiffnessBatchResult:
         """Batched analysis of N poses (N x 6); see :func:`parastiff.batch.analyze_many`."""
         from ..batch.analyze import analyze_many
 
@@ -247,7 +247,7 @@ class Mechanism:
 
         return BatchInertia.of(self)
 
-    def frequencies_many(self, poses: ArrayLike, payload: Payload | None = None, **options: Any) -> FrequencyBatch:
+    def frequencies_many(self, poses: ArrayLike, payload: Payload | None = None, **options: Any) -> FrequencyBatchResult:
         """The six natural frequencies [Hz] of N poses (N x 6) in one call; see :func:`.modes_batch.frequencies_many`."""
         from .modes_batch import frequencies_many
 

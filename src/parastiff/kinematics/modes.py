@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from ..errors import renamed_names
 from ..stiffness.modal import ModalResult, modal_result
 from .mass_matrix import MassMatrix, mass_matrix
 
@@ -26,7 +27,7 @@ if TYPE_CHECKING:
 
 
 @dataclass(frozen=True)
-class Modes:
+class ModesResult:
     """The modes of one configuration and the matrices they come from.
 
     Attributes:
@@ -60,7 +61,7 @@ class Modes:
 
 def configuration_modes(
     cfg: Configuration, payload: Payload | None = None, gravity: ArrayLike | bool | None = None, leg_inertia: bool = True
-) -> Modes:
+) -> ModesResult:
     """The six undamped modes at ``cfg`` with ``payload`` (mass) and, when given, ``gravity`` (preload) [m/s^2].
 
     ``leg_inertia=False``: the legs massless (the platform and payload alone carry mass).
@@ -84,4 +85,8 @@ def configuration_modes(
             wrenches[i] = limb_set.wrench_systems[g]
             compliances[i] = limb_set.compliances[g]
     modal = modal_result(np.asarray(k), np.asarray(mass.matrix), wrenches, compliances, mech.limb_names, mech.characteristic_length)
-    return Modes(modal, mass, loaded)
+    return ModesResult(modal, mass, loaded)
+
+
+if not TYPE_CHECKING:  # the old names, for one release
+    __getattr__ = renamed_names(__name__, {"Modes": "ModesResult"}, globals())

@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..batch.analyze import analyze_many
 from ..batch.rotations import rpy_matrices
 from ..batch.status import OK, SINGULAR
-from ..errors import InvalidInputError
+from ..errors import InvalidInputError, renamed_names
 from ..readonly import freeze, read_only
 from ..spatial import cross
 from ..stiffness.modal import frequencies_hz, generalized_modes
@@ -165,7 +165,7 @@ def _leg_chain(model: pin.Model, data: pin.Data, joints: tuple[int, ...], start:
 
 
 @dataclass(frozen=True, eq=False)
-class FrequencyBatch:
+class FrequencyBatchResult:
     """The natural frequencies of N poses (SI).
 
     Attributes:
@@ -198,7 +198,7 @@ def frequencies_many(
     *,
     solve: Sequence[str] | None = None,
     backend: str = "auto",
-) -> FrequencyBatch:
+) -> FrequencyBatchResult:
     """The six natural frequencies [Hz] of N poses (N x 6 ``[x, y, z, roll, pitch, yaw]`` [m, rad]) with ``payload``.
 
     Agrees with ``mech.at(pose).modes(payload=payload)`` to rounding (tests: 1e-10). ``solve``
@@ -228,7 +228,7 @@ def frequencies_many(
         if keep.size:
             omega_squared, _ = generalized_modes(np.asarray(stiff.stiffness)[keep], masses[keep])
             frequencies[keep] = frequencies_hz(omega_squared)
-    return FrequencyBatch(read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses))
+    return FrequencyBatchResult(read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses))
 
 
 def batch_mass_matrices(mech: Mechanism, inertia: BatchInertia, poses: Array, payload: Payload | None) -> Array:
@@ -347,3 +347,7 @@ def _skew(v: Array) -> Array:
     out[..., 0, 1], out[..., 0, 2], out[..., 1, 2] = -v[..., 2], v[..., 1], -v[..., 0]
     out[..., 1, 0], out[..., 2, 0], out[..., 2, 1] = v[..., 2], -v[..., 1], v[..., 0]
     return out
+
+
+if not TYPE_CHECKING:  # the old names, for one release
+    __getattr__ = renamed_names(__name__, {"FrequencyBatch": "FrequencyBatchResult"}, globals())

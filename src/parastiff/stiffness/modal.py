@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import SingularConfigurationError
+from ..errors import SingularConfigurationError, warn_renamed
 from ..readonly import read_only
 
 Matrix = NDArray[np.float64]
@@ -69,9 +69,21 @@ class ModalResult:
     effective_masses: Matrix
     leg_energy: Matrix
     dominant_motions: tuple[str, ...]
-    stiffness: Matrix
-    mass: Matrix
+    stiffness_matrix: Matrix
+    mass_matrix: Matrix
     limb_names: tuple[str, ...]
+
+    @property
+    def stiffness(self) -> Matrix:
+        """Deprecated name of :attr:`stiffness_matrix` (one release)."""
+        warn_renamed("ModalResult.stiffness", "stiffness_matrix")
+        return self.stiffness_matrix
+
+    @property
+    def mass(self) -> Matrix:
+        """Deprecated name of :attr:`mass_matrix` (one release)."""
+        warn_renamed("ModalResult.mass", "mass_matrix")
+        return self.mass_matrix
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready mapping (SI)."""
@@ -82,8 +94,8 @@ class ModalResult:
             "effective_masses": self.effective_masses.tolist(),
             "dominant_motions": list(self.dominant_motions),
             "leg_energy": {name: self.leg_energy[:, i].tolist() for i, name in enumerate(self.limb_names)},
-            "mass_matrix": self.mass.tolist(),
-            "stiffness_matrix": self.stiffness.tolist(),
+            "mass_matrix": self.mass_matrix.tolist(),
+            "stiffness_matrix": self.stiffness_matrix.tolist(),
         }
 
 
@@ -212,7 +224,7 @@ def modal_result(
         effective_masses=read_only(effective_masses(shapes, mass)),
         leg_energy=read_only(leg_energy_shares(shapes, wrench_systems, compliances)),
         dominant_motions=tuple(dominant_motion(shapes[:, r], length) for r in range(6)),
-        stiffness=read_only(stiffness),
-        mass=read_only(mass),
+        stiffness_matrix=read_only(stiffness),
+        mass_matrix=read_only(mass),
         limb_names=limb_names,
     )

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import UnknownNameError
+from ..errors import UnknownNameError, warn_renamed
 from ..readonly import freeze
 from .legs import LegModel, component_kind
 
@@ -272,9 +272,15 @@ class StiffnessResult:
         return freeze(out)
 
     @property
-    def limb_forces(self) -> Vector:
+    def forces(self) -> Vector:
         """Axial force of every limb [N], tension positive, in the mechanism's limb order."""
         return self._per_limb("forces")
+
+    @property
+    def limb_forces(self) -> Vector:
+        """Deprecated name of :attr:`forces` (one release)."""
+        warn_renamed("StiffnessResult.limb_forces", "forces")
+        return self.forces
 
     @property
     def limb_strain_energies(self) -> Vector:

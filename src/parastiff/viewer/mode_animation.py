@@ -22,7 +22,7 @@ from .scene import SceneOptions
 
 if TYPE_CHECKING:
     from ..kinematics import Configuration
-    from ..kinematics.modes import Modes
+    from ..kinematics.modes import ModesResult
     from ..kinematics.visuals import VisualModel
 
 DEFAULT_AMPLITUDE_FRACTION = 0.1
@@ -86,7 +86,7 @@ def mode_poses(cfg: Configuration, shape: ArrayLike, factor: float, frames: int)
 
 def build_mode_animation(
     cfg: Configuration,
-    modes: Modes,
+    modes: ModesResult,
     mode: int,
     wrench: ArrayLike,
     options: SceneOptions | None = None,

@@ -10,7 +10,7 @@ from .common import add_gravity_payload_arguments, add_model_argument, add_pose_
 
 if TYPE_CHECKING:
     from ... import Configuration
-    from ...kinematics.modes import Modes
+    from ...kinematics.modes import ModesResult
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -29,7 +29,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=run)
 
 
-def modes_of(cfg: Configuration, args: argparse.Namespace) -> Modes:
+def modes_of(cfg: Configuration, args: argparse.Namespace) -> ModesResult:
     """The modes the options ask for (--payload, --gravity) at ``cfg``."""
     gravity = parse_gravity(args.gravity)
     return cfg.modes(payload=parse_payload(args.payload, gravity, needs_gravity=False), gravity=gravity)
@@ -51,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def modes_report(name: str, cfg: Configuration, modes: Modes) -> str:
+def modes_report(name: str, cfg: Configuration, modes: ModesResult) -> str:
     """The table of the six modes and what the mass moves with."""
     modal, mass = modes.modal, modes.mass
     pose = cfg.pose.as_vector()

@@ -1,0 +1,61 @@
+"""The old names keep working for one release, each with a DeprecationWarning naming the new one."""
+
+from __future__ import annotations
+
+import importlib
+
+import numpy as np
+import pytest
+
+RENAMED_CLASSES = [
+    ("parastiff.batch", "BatchResult", "StiffnessBatchResult"),
+    ("parastiff.batch.results", "BatchResult", "StiffnessBatchResult"),
+    ("parastiff.kinematics.loads", "LoadedAnalysis", "LoadedResult"),
+    ("parastiff.kinematics.modes", "Modes", "ModesResult"),
+    ("parastiff.kinematics.modes_batch", "FrequencyBatch", "FrequencyBatchResult"),
+]
+
+
+@pytest.mark.parametrize("module, old, new", RENAMED_CLASSES, ids=[f"{m}.{o}" for m, o, _ in RENAMED_CLASSES])
+def test_an_old_class_name_is_the_new_class_with_a_warning(module, old, new):
+    namespace = importlib.import_module(module)
+    with pytest.warns(DeprecationWarning, match=f"{old} is now {new}"):
+        assert getattr(namespace, old) is getattr(namespace, new)
+    with pytest.raises(AttributeError):
+        namespace.NoSuchName  # noqa: B018 - an unknown name is still an AttributeError
+
+
+def test_old_field_names_give_the_same_arrays_with_a_warning(paper_mech):
+    cfg = paper_mech.home()
+    result = cfg.analyze([10.0, 0.0, -100.0, 0.0, 1.0, 0.0])
+    with pytest.warns(DeprecationWarning, match="StiffnessResult.limb_forces is now forces"):
+        np.testing.assert_array_equal(result.limb_forces, result.forces)
+    modal = cfg.modes().modal
+    with pytest.warns(DeprecationWarning, match="ModalResult.stiffness is now stiffness_matrix"):
+        np.testing.assert_array_equal(modal.stiffness, modal.stiffness_matrix)
+    with pytest.warns(DeprecationWarning, match="ModalResult.mass is now mass_matrix"):
+        np.testing.assert_array_equal(modal.mass, modal.mass_matrix)
+
+
+def test_the_loaded_batch_asks_for_its_stiffness_argument(paper_mech):
+    # analyze_many leaves K out unless asked (stiffness=False); the loaded batch will too: until then,
+    # not giving the argument keeps K_T and says that the default changes.
+    poses = paper_mech.home_pose.as_vector()[None]
+    with pytest.warns(DeprecationWarning, match=r"stiffness=\.\.\.\) defaults to True in this release and to False"):
+        kept = paper_mech.analyze_many_loaded(poses, [0.0, 0.0, -100.0, 0.0, 0.0, 0.0])
+    assert kept.tangent_stiffness is not None
+    assert paper_mech.analyze_many_loaded(poses, [0.0, 0.0, -100.0, 0.0, 0.0, 0.0], stiffness=False).tangent_stiffness is None
+
+
+def test_the_new_names_are_exported():
+    from parastiff.batch import StiffnessBatchResult
+    from parastiff.kinematics.loads import LoadedResult
+    from parastiff.kinematics.modes import ModesResult
+    from parastiff.kinematics.modes_batch import FrequencyBatchResult
+
+    assert {c.__name__ for c in (StiffnessBatchResult, LoadedResult, ModesResult, FrequencyBatchResult)} == {
+        "StiffnessBatchResult",
+        "LoadedResult",
+        "ModesResult",
+        "FrequencyBatchResult",
+    }
