@@ -226,7 +226,7 @@ def frequencies_many(
         status[good[~regular]] = SINGULAR
         keep = good[regular]
         if keep.size:
-            omega_squared, _ = generalized_modes(np.asarray(stiff.stiffness)[keep], masses[keep])
+            omega_squared, _ = generalized_modes(np.asarray(stiff.stiffness)[keep], masses[keep], canonical=False)  # frequencies only
             frequencies[keep] = frequencies_hz(omega_squared)
     return FrequencyBatchResult(read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses))
 

@@ -99,10 +99,12 @@ class ModalResult:
         }
 
 
-def generalized_modes(stiffness: Matrix, mass: Matrix) -> tuple[Matrix, Matrix]:
+def generalized_modes(stiffness: Matrix, mass: Matrix, canonical: bool = True) -> tuple[Matrix, Matrix]:
     """omega^2 (ascending, ... x 6) and mass-normalised shapes (... x 6 x 6, column r = phi_r) of K phi = omega^2 M phi.
 
-    Shapes are signed so that their largest component (rotations scaled by nothing) is positive.
+    Shapes are signed so that their largest component (rotations scaled by nothing) is positive;
+    repeated frequencies get shapes from the coordinate axes (:func:`canonical_repeated_modes`)
+    unless ``canonical`` is False (a caller that reads only the frequencies).
 
     Raises:
         SingularConfigurationError: M is not positive definite (its Cholesky factor does not exist).
@@ -122,7 +124,7 @@ def generalized_modes(stiffness: Matrix, mass: Matrix) -> tuple[Matrix, Matrix]:
     index = np.argmax(np.abs(shapes), axis=-2)[..., None, :]
     sign = np.sign(np.take_along_axis(shapes, index, axis=-2))
     shapes = shapes * np.where(sign == 0.0, 1.0, sign)
-    return values, canonical_repeated_modes(values, shapes, m)
+    return values, canonical_repeated_modes(values, shapes, m) if canonical else shapes
 
 
 def canonical_repeated_modes(omega_squared: Matrix, shapes: Matrix, mass: Matrix) -> Matrix:
