@@ -66,7 +66,7 @@ def test_agrees_with_single_pose_path_on_every_model(model_mech, backend):
             np.testing.assert_allclose(batch.poses[i], cfg.pose.as_vector(), rtol=0, atol=1e-12)
             assert abs(batch.vwi[i] - ref.vwi) <= AGREEMENT * ref.vwi
             assert rel(batch.deflection[i], ref.deflection) <= AGREEMENT
-            assert rel(batch.stiffness[i], ref.stiffness_matrix) <= AGREEMENT
+            assert rel(batch.stiffness_matrix[i], ref.stiffness_matrix) <= AGREEMENT
             assert rel(batch.forces[i], np.array([limb.force for limb in ref.limbs])) <= AGREEMENT
             checked += 1
         assert checked >= 6, f"only {checked} reachable poses drawn for {mech.name}"

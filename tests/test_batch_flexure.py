@@ -68,7 +68,7 @@ def test_batched_flexure_legs_agree_with_the_single_pose_path(case: str, backend
     for i in np.flatnonzero(out.status == status.OK):
         cfg = mech.at(poses[i])
         ref = cfg.analyze(WRENCH)
-        assert rel(out.stiffness[i], ref.stiffness_matrix) <= AGREEMENT
+        assert rel(out.stiffness_matrix[i], ref.stiffness_matrix) <= AGREEMENT
         assert rel(out.deflection[i], ref.deflection) <= AGREEMENT
         assert rel(out.forces[i], ref.forces) <= AGREEMENT
         assert abs(out.vwi[i] - ref.vwi) <= AGREEMENT * ref.vwi
@@ -86,7 +86,10 @@ def test_the_flexures_stiffen_the_batched_machine_beyond_its_axial_legs() -> Non
     )
     axial = with_legs(flexure, ideal_joints)
     pose = flexure.home_pose.as_vector()[None]
-    extra = flexure.analyze_many(pose, WRENCH, stiffness=True).stiffness[0] - axial.analyze_many(pose, WRENCH, stiffness=True).stiffness[0]
+    extra = (
+        flexure.analyze_many(pose, WRENCH, stiffness=True).stiffness_matrix[0]
+        - axial.analyze_many(pose, WRENCH, stiffness=True).stiffness_matrix[0]
+    )
     eigenvalues = np.linalg.eigvalsh(0.5 * (extra + extra.T))
     assert eigenvalues.min() >= -1e-9 * eigenvalues.max() and eigenvalues.max() > 0.0
 

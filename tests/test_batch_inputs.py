@@ -83,7 +83,7 @@ def test_options_of_the_wrong_type_or_value_raise_invalid_input(paper_mech, home
 
 def test_numpy_scalars_are_accepted_as_options(paper_mech, home):
     res = analyze_many(paper_mech, home, W, stiffness=np.bool_(True), chunk_size=np.int64(2), max_condition=np.float64(1e8))
-    assert res.ok.all() and res.stiffness is not None
+    assert res.ok.all() and res.stiffness_matrix is not None
 
 
 def fake_system(tmp_path, monkeypatch, meminfo_kb: int | None, v2: tuple[str, str] | None = None, v1: tuple[str, str] | None = None):

@@ -30,6 +30,9 @@ def test_old_field_names_give_the_same_arrays_with_a_warning(paper_mech):
     result = cfg.analyze([10.0, 0.0, -100.0, 0.0, 1.0, 0.0])
     with pytest.warns(DeprecationWarning, match="StiffnessResult.limb_forces is now forces"):
         np.testing.assert_array_equal(result.limb_forces, result.forces)
+    batch = paper_mech.analyze_many(paper_mech.home_pose.as_vector()[None], [0, 0, -1.0, 0, 0, 0], stiffness=True)
+    with pytest.warns(DeprecationWarning, match="StiffnessBatchResult.stiffness is now stiffness_matrix"):
+        np.testing.assert_array_equal(batch.stiffness, batch.stiffness_matrix)
     modal = cfg.modes().modal
     with pytest.warns(DeprecationWarning, match="ModalResult.stiffness is now stiffness_matrix"):
         np.testing.assert_array_equal(modal.stiffness, modal.stiffness_matrix)

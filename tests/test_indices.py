@@ -85,10 +85,10 @@ def test_condition_number_depends_on_the_unit_of_length_unless_scaled(paper_mech
 def test_indices_work_on_stacks(paper_mech):
     poses = np.array([POSE, paper_mech.home_pose.as_vector()])
     batch = paper_mech.analyze_many(poses, [0, 0, -1, 0, 0, 0], stiffness=True)
-    np.testing.assert_allclose(indices.vwi(batch.stiffness, [0, 0, -1, 0, 0, 0]), batch.vwi, rtol=RTOL)
-    assert indices.translational_stiffness(batch.stiffness, [0, 0, 1]).shape == (2,)
-    assert indices.compliance_ellipsoids(batch.stiffness)[0].axes.shape == (2, 3, 3)
-    s = indices.summary(batch.stiffness[0], characteristic_length=paper_mech.characteristic_length)
+    np.testing.assert_allclose(indices.vwi(batch.stiffness_matrix, [0, 0, -1, 0, 0, 0]), batch.vwi, rtol=RTOL)
+    assert indices.translational_stiffness(batch.stiffness_matrix, [0, 0, 1]).shape == (2,)
+    assert indices.compliance_ellipsoids(batch.stiffness_matrix)[0].axes.shape == (2, 3, 3)
+    s = indices.summary(batch.stiffness_matrix[0], characteristic_length=paper_mech.characteristic_length)
     single = paper_mech.at(POSE).analyze([0, 0, -1, 0, 0, 0])
     assert s.condition_number_scaled == pytest.approx(single.condition_number, rel=1e-9)
 

@@ -199,7 +199,7 @@ def test_the_batched_path_agrees_with_the_single_pose_path_on_component_legs(mac
             cfg = machining.at(poses[i])
             k = cfg.stiffness_matrix
             # Two evaluations of the same formulas (eigen/Cholesky solves): 1e-10 relative.
-            assert np.abs(out.stiffness[i] - k).max() <= 1e-10 * np.abs(k).max()
+            assert np.abs(out.stiffness_matrix[i] - k).max() <= 1e-10 * np.abs(k).max()
             d = cfg.analyze(w).deflection
             assert np.abs(out.deflection[i] - d).max() <= 1e-10 * np.abs(d).max()
 

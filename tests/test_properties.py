@@ -147,7 +147,7 @@ def test_the_batch_gives_the_single_pose_results(design, offset_list, wrench):
     batch = mech.analyze_many(poses, w, stiffness=True, forces=True)
     assert (batch.status == 0).all()
     for i, single in enumerate(singles):
-        assert relative(batch.stiffness[i], single.stiffness_matrix) < BATCH
+        assert relative(batch.stiffness_matrix[i], single.stiffness_matrix) < BATCH
         assert relative(batch.deflection[i], single.deflection) < BATCH
         assert abs(batch.vwi[i] - single.vwi) <= BATCH * abs(single.vwi)
         assert relative(batch.forces[i], single.forces) < BATCH

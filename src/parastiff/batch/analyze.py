@@ -238,7 +238,7 @@ def analyze_many(
         vwi=merged["vwi"],
         deflection=merged["deflection"],
         condition_number=merged["condition_number"],
-        stiffness=merged.get("stiffness"),
+        stiffness_matrix=merged.get("stiffness"),
         forces=merged.get("forces"),
         backend=chosen,
     )

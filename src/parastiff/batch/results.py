@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import renamed_names
+from ..errors import renamed_names, warn_renamed
 from .status import OK, SINGULAR, UNREACHABLE
 
 Array = NDArray[np.float64]
@@ -29,7 +29,7 @@ class StiffnessBatchResult:
         condition_number: scaled condition number of K (see
             :func:`~parastiff.stiffness.assembly.scaled_condition_number`); with the
             numba kernel an upper bound tr(K') tr(K'^-1) except where it was settled exactly.
-        stiffness: K, N x 6 x 6 [N/m, N; N, N m/rad] (eq. 11), or None unless asked
+        stiffness_matrix: K, N x 6 x 6 [N/m, N; N, N m/rad] (eq. 11), or None unless asked
             for; NaN for unreachable poses.
         forces: axial limb forces f_i = k_i $_i^T D, N x n [N], tension positive
             (eq. 13), or None unless asked for.
@@ -43,9 +43,15 @@ class StiffnessBatchResult:
     vwi: Array
     deflection: Array
     condition_number: Array
-    stiffness: Array | None
+    stiffness_matrix: Array | None
     forces: Array | None
     backend: str
+
+    @property
+    def stiffness(self) -> Array | None:
+        """Deprecated name of :attr:`stiffness_matrix` (one release)."""
+        warn_renamed("StiffnessBatchResult.stiffness", "stiffness_matrix")
+        return self.stiffness_matrix
 
     @property
     def ok(self) -> NDArray[np.bool_]:

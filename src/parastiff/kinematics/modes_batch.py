@@ -18,7 +18,7 @@ as arrays over the poses:
   independent, so the global Schur complement is the sum of the legs');
 - M_x = M_platform(R) + sum_i G_i^T M_B,i G_i with G_i = [I, -[b_i]x] (v_B = v + w x b_i).
 
-Then K phi = omega^2 M_x phi for the stack (:func:`parastiff.stiffness.modal.generalized_modes`).
+Then K phi = omega^2 M_x phi for the stack (:func:`parastiff.stiffness_matrix.modal.generalized_modes`).
 Limits: a floating platform, two-force legs, loops the closed form closes (every
 built-in model but the hanging one); K unloaded (a payload adds its mass).
 """
@@ -211,7 +211,7 @@ def frequencies_many(
     """
     inertia = mech.batch_inertia
     stiff = analyze_many(mech, poses, np.zeros(6), stiffness=True, solve=solve, backend=backend)
-    assert stiff.stiffness is not None
+    assert stiff.stiffness_matrix is not None
     status = np.array(stiff.status)
     good = np.flatnonzero(status == OK)
     n = len(status)
@@ -226,7 +226,9 @@ def frequencies_many(
         status[good[~regular]] = SINGULAR
         keep = good[regular]
         if keep.size:
-            omega_squared, _ = generalized_modes(np.asarray(stiff.stiffness)[keep], masses[keep], canonical=False)  # frequencies only
+            omega_squared, _ = generalized_modes(
+                np.asarray(stiff.stiffness_matrix)[keep], masses[keep], canonical=False
+            )  # frequencies only
             frequencies[keep] = frequencies_hz(omega_squared)
     return FrequencyBatchResult(read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses))
 

@@ -91,7 +91,7 @@ def _stiffness_change(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arr
     loaded = _loaded(mech, poses, load)
     elastic = analyze_many(mech, np.asarray(loaded.poses), load.wrench, stiffness=True, solve=())
     scale = np.array([1.0, 1.0, 1.0, *([mech.characteristic_length] * 3)])
-    ke_all = np.asarray(elastic.stiffness)
+    ke_all = np.asarray(elastic.stiffness_matrix)
     ok = np.isfinite(loaded.tangent_stiffness).all(axis=(1, 2)) & np.isfinite(ke_all).all(axis=(1, 2))
     values = np.full(len(loaded), np.nan)
     kt = loaded.tangent_stiffness[ok]
