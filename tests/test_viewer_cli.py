@@ -28,9 +28,7 @@ from .conftest import python_stacks
 
 POSE = "0,0,0.43,pi/9,pi/9,0"
 WRENCH = "1,1,-1,1,1,1"
-STOP_TIMEOUT = (
-    60.0  # [s] a bound on a hang, not a speed: SIGTERM grace (5 s) plus a machine loaded by parallel suites (15 s was passed once)
-)
+STOP_TIMEOUT = 60.0  # [s] a bound on a hang, not a speed: SIGTERM grace (5 s) plus a machine loaded by parallel suites
 PID_LINE = re.compile(r"Meshcat server pid (\d+)")
 LISTEN = "0A"  # TCP state "listening" in /proc/net/tcp and tcp6
 
@@ -145,6 +143,40 @@ def test_bad_input_is_one_line(argv, message, capsys):
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert err.startswith("parastiff: error:") and message in err and err.count("\n") == 1
+
+
+def test_sigint_stops_the_server_also_when_started_with_sigint_ignored():
+    # A background job of a shell without job control (or nohup) starts with SIGINT ignored, and
+    # Python then installs no KeyboardInterrupt; parastiff view takes SIGINT itself while serving.
+    code = "import sys; from parastiff.cli.main import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, "view", "--pose", POSE, "--wrench", WRENCH],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN),
+    )
+    try:
+        deadline = time.monotonic() + 120.0
+        line = ""
+        while not PID_LINE.search(line) and time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            if not line:
+                break
+        assert PID_LINE.search(line), proc.stderr.read() if proc.poll() is not None else "no server pid printed"
+        os.kill(proc.pid, signal.SIGINT)
+        try:
+            assert proc.wait(timeout=STOP_TIMEOUT) == 130
+        except subprocess.TimeoutExpired:
+            pytest.fail(f"parastiff view did not stop in {STOP_TIMEOUT:g} s; its stacks:\n{python_stacks(proc.pid)}")
+        assert "interrupted" in proc.stderr.read()
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        proc.stdout.close()
+        proc.stderr.close()
 
 
 @pytest.mark.parametrize(

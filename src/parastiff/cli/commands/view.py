@@ -167,7 +167,7 @@ def run(args: argparse.Namespace) -> int:
 
     if not is_loopback(host):
         sys.stderr.write(f"parastiff: warning: the live page listens on {host}, reachable from other machines without authentication\n")
-    with _stop_on_sigterm(), ViewerSession(host=host) as session:
+    with _stop_on_signals(), ViewerSession(host=host) as session:
         if args.sweep is not None or args.mode is not None:
             show_sweep(sweep, viewer=session, repetitions=MODE_REPETITIONS if args.mode is not None else 1)
         else:
@@ -211,18 +211,24 @@ def _wait(session: Any, duration: float | None) -> None:
 
 
 @contextlib.contextmanager
-def _stop_on_sigterm() -> Iterator[None]:
-    """Turn SIGTERM into KeyboardInterrupt while serving, so that the server is stopped on the way out."""
+def _stop_on_signals() -> Iterator[None]:
+    """Turn SIGINT and SIGTERM into KeyboardInterrupt while serving, so that the server is stopped on the way out.
+
+    SIGINT too: a process started with SIGINT ignored (a background job of a shell without job
+    control, ``nohup``) keeps it ignored, and Python then installs no KeyboardInterrupt for it;
+    the inspector's event loop takes both signals the same way.
+    """
 
     def interrupt(signum: int, frame: object) -> None:
         raise KeyboardInterrupt
 
     try:
-        previous = signal.signal(signal.SIGTERM, interrupt)
+        previous = {sig: signal.signal(sig, interrupt) for sig in (signal.SIGINT, signal.SIGTERM)}
     except ValueError:  # not the main thread: leave signals alone
         yield
         return
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
