@@ -62,9 +62,9 @@ def run(args: argparse.Namespace) -> int:
     visuals = VisualModel(mech, package_dirs=args.package_dir)
     if not is_loopback(host):
         sys.stderr.write(f"parastiff: warning: the inspector listens on {host}, reachable from other machines without authentication\n")
-    from .view import _stop_on_sigterm
+    from .view import _stop_on_signals
 
-    with _stop_on_sigterm(), ViewerSession() as session:
+    with _stop_on_signals(), ViewerSession() as session:
         why = serve(
             inspector,
             session,
