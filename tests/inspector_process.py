@@ -69,7 +69,8 @@ class InspectorProcess:
     def call(self, path: str, body: Any = None, raw: bytes | None = None) -> tuple[int, Any]:
         """(status, decoded JSON or text) of GET ``path`` (no body) or POST ``path`` with ``body`` as JSON or ``raw`` bytes."""
         data = raw if raw is not None else None if body is None else json.dumps(body).encode()
-        request = urllib.request.Request(self.base + path, data=data, method="GET" if data is None else "POST")
+        headers = {} if data is None else {"Content-Type": "application/json"}  # the API takes JSON bodies only
+        request = urllib.request.Request(self.base + path, data=data, method="GET" if data is None else "POST", headers=headers)
         try:
             with urllib.request.urlopen(request, timeout=60) as response:
                 status, payload, kind = response.status, response.read(), response.headers.get("Content-Type", "")

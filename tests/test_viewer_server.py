@@ -221,14 +221,18 @@ def test_server_script_imports_only_meshcat():
 
     from parastiff.viewer.session import SERVER_SCRIPT
 
-    imported = set()
-    for node in ast.walk(ast.parse(SERVER_SCRIPT.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.Import):
-            imported |= {alias.name.split(".")[0] for alias in node.names}
-        elif isinstance(node, ast.ImportFrom):
-            assert node.level == 0, "a script has no package for a relative import"
-            imported.add(str(node.module).split(".")[0])
-    assert imported - set(sys.stdlib_module_names) == {"meshcat"}, sorted(imported)
+    def imports(path):
+        imported = set()
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Import):
+                imported |= {alias.name.split(".")[0] for alias in node.names}
+            elif isinstance(node, ast.ImportFrom):
+                assert node.level == 0, "a script has no package for a relative import"
+                imported.add(str(node.module).split(".")[0])
+        return imported - set(sys.stdlib_module_names)
+
+    assert imports(SERVER_SCRIPT) == {"meshcat", "tornado"}  # tornado: Meshcat's own server, for the refusals
+    assert imports(SERVER_SCRIPT.with_name("origin_policy.py")) == set()  # loaded by path: the standard library only
 
 
 def test_url_host():

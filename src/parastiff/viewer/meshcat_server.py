@@ -11,6 +11,9 @@ does, and differs from it (meshcat 0.3.2) in two ways:
   every interface (0.0.0.0 and ::); its ``host`` argument only names the URL.
   The ZeroMQ port that takes drawing commands listens on 127.0.0.1 whatever HOST is:
   only this machine sends commands, a browser needs the web port alone;
+- it answers only requests of its own: a Host that is a name of this server and, for a
+  WebSocket upgrade, an Origin of its own (:mod:`parastiff.viewer.origin_policy`, loaded
+  by path: this file runs as a script); a page on another site cannot drive the scene;
 - it exits when its standard input reaches end of file. The process that started
   it holds the write end of that pipe and never writes, so the end of file comes
   when that process closes it or is gone, however it ended (SIGKILL included).
@@ -22,11 +25,41 @@ from __future__ import annotations
 
 import argparse
 import errno
+import importlib.util
+import json
 import os
 import sys
+from pathlib import Path
 from typing import Any
 
+import tornado.web
 from meshcat.servers.zmqserver import ZMQWebSocketBridge
+
+
+def _origin_policy() -> Any:
+    """The module :mod:`parastiff.viewer.origin_policy` beside this file (standard library only), loaded by its path."""
+    spec = importlib.util.spec_from_file_location("parastiff_origin_policy", Path(__file__).with_name("origin_policy.py"))
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+POLICY = _origin_policy()
+
+
+class Refused(tornado.web.RequestHandler):
+    """A request the origin policy refuses: its status and one JSON line."""
+
+    def initialize(self, status: int, reason: str) -> None:
+        """Keep the refusal."""
+        self.status, self.reason = status, reason
+
+    def prepare(self) -> None:
+        """Answer every method with the refusal."""
+        self.set_status(self.status)
+        self.set_header("Content-Type", "application/json; charset=utf-8")
+        self.finish(json.dumps({"error": self.reason}))
 
 LOOPBACK = "127.0.0.1"
 """The address of the ZeroMQ port, and the default one of the web page."""
@@ -52,6 +85,16 @@ class HostBridge(ZMQWebSocketBridge):  # meshcat has no type information
         """Meshcat's application, whose ``listen(port)`` binds ``web_host`` instead of every interface."""
         app = super().make_app()
         listen_everywhere = app.listen
+        allowed = POLICY.allowed_hosts(self.web_host)
+        route = app.find_handler
+
+        def find_handler(request: Any, **kwargs: Any) -> Any:
+            refused = POLICY.refusal(request.method or "", request.path, request.headers, allowed)
+            if refused is not None:
+                return app.get_handler_delegate(request, Refused, {"status": refused[0], "reason": refused[1]})
+            return route(request, **kwargs)
+
+        app.find_handler = find_handler
 
         def listen(port: int, **kwargs: Any) -> Any:
             try:
