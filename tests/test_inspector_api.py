@@ -98,6 +98,8 @@ BAD_REQUESTS = {
     "overflow to infinity": b'{"wrench": [0, 0, 1e400, 0, 0, 0]}',
     "huge wrench": json.dumps({"wrench": [0, 0, -1e200, 0, 0, 0]}).encode(),
     "huge pose": json.dumps({"pose": [1e30, 0, 0.43, 0, 0, 0]}).encode(),
+    "integer of 400 digits": b'{"wrench": [1' + b"0" * 400 + b", 0, 0, 0, 0, 0]}",  # was 500 (OverflowError)
+    "integer of 5000 digits": b'{"steps": [1' + b"0" * 5000 + b", 17]}",  # was 500 (ValueError: int's digit limit)
     "string number": json.dumps({"pose": ["0", 0, 0.43, 0, 0, 0]}).encode(),
     "boolean number": json.dumps({"pose": [True, 0, 0.43, 0, 0, 0]}).encode(),
     "unknown model": json.dumps({"model": "no_such_model"}).encode(),

@@ -81,6 +81,16 @@ def _refuse_constant(name: str) -> Any:
     raise BadRequest(f"the request holds {name}, which is not a number JSON allows; give finite numbers")
 
 
+MAX_INT_DIGITS = 30
+"""Digits of a JSON integer read as a number; a longer one (1e30 and beyond as an integer) is refused with 400."""
+
+
+def _bounded_int(text: str) -> int:
+    if len(text.lstrip("-")) > MAX_INT_DIGITS:
+        raise BadRequest(f"the integer {text[:20]}... has {len(text.lstrip('-'))} digits; at most {MAX_INT_DIGITS} are read")
+    return int(text)
+
+
 def parse_body(body: bytes, model: str) -> Request:
     """Check ``body`` (UTF-8 JSON text; empty means ``{}``) for the server holding ``model``.
 
@@ -98,11 +108,15 @@ def parse_body(body: bytes, model: str) -> Request:
         data: Any = {}
     else:
         try:
-            data = json.loads(text, parse_constant=_refuse_constant)
+            data = json.loads(text, parse_constant=_refuse_constant, parse_int=_bounded_int)
         except json.JSONDecodeError as exc:
             raise BadRequest(
                 f"the request body is not JSON ({exc.msg} at line {exc.lineno} column {exc.colno}); send a JSON object"
             ) from None
+        except BadRequest:
+            raise
+        except ValueError as exc:  # an integer of thousands of digits (Python's own limit on int())
+            raise BadRequest(f"the request body holds a number that cannot be read ({str(exc)[:80]}); send plain numbers") from None
         except RecursionError:
             raise BadRequest("the request body nests too deeply; send a flat JSON object") from None
     if not isinstance(data, dict):

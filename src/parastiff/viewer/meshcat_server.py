@@ -61,6 +61,7 @@ class Refused(tornado.web.RequestHandler):
         self.set_header("Content-Type", "application/json; charset=utf-8")
         self.finish(json.dumps({"error": self.reason}))
 
+
 LOOPBACK = "127.0.0.1"
 """The address of the ZeroMQ port, and the default one of the web page."""
 WILDCARDS = {"0.0.0.0": LOOPBACK, "::": "::1"}
