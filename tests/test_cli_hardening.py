@@ -456,3 +456,30 @@ def test_map_out_naming_a_device_or_fifo_is_refused_before_anything_is_written(t
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "is a device, FIFO or socket" in err[0]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["pipe"]
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["check", "{fifo}"],
+        ["import", "{fifo}", "-o", "{out}"],
+        ["analyze", "{fifo}"],
+        ["info", "{fifo}"],
+        ["check", "{urdf}", "--sidecar", "{fifo}"],
+        ["import", "{urdf}", "--sidecar", "{fifo}", "-o", "{out}"],
+        ["analyze", "{urdf}", "--sidecar", "{fifo}"],
+    ],
+    ids=["check", "import", "analyze", "info", "check-sidecar", "import-sidecar", "analyze-sidecar"],
+)
+def test_a_fifo_as_model_or_sidecar_is_refused_before_it_is_opened(tmp_path, argv):
+    # Opening a FIFO blocks until a writer comes: each command refuses it from its file type, in one
+    # line with status 2 (check: unreadable), within the timeout rather than forever.
+    fifo = tmp_path / "robot.urdf.fifo"
+    os.mkfifo(fifo)
+    urdf = Path(__file__).resolve().parent / "data" / "third_party" / "mlayek21_stewart" / "Stewart.urdf"
+    args = [a.format(fifo=fifo, urdf=urdf, out=tmp_path / "out.urdf") for a in argv]
+    done = subprocess.run([sys.executable, "-m", "parastiff", *args], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2, (done.returncode, done.stdout, done.stderr)
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and ("not a regular file" in lines[0] or "no model file" in lines[0]), lines  # info, analyze: not a file
+    assert not (tmp_path / "out.urdf").exists()

@@ -23,6 +23,7 @@ from ..errors import ModelFormatError, ModelRepairWarning, ParastiffError
 from ..kinematics.joints import group_joints, joint_axis, joint_kind
 from ..kinematics.urdf_model import build_pinocchio_model
 from ..modelfile import has_extension, parse_urdf_xml, read_extension, read_sidecar
+from ..modelfile.limits import require_regular_file
 from ..modelfile.spec import DEFAULT_AXIS_TOLERANCE
 from ..modelfile.xml_extension import EXTENSION_TAGS
 from .load import default_sidecar, description_text, foreign_reader, is_readable_file, repair_declaration
@@ -110,6 +111,9 @@ def diagnose(path: str | Path, sidecar: str | Path | None = None, package_dirs: 
     """
     path = Path(path)
     source = str(path)
+    require_regular_file(path, "model file")  # a FIFO or a device is unreadable (exit 2), before anything opens it
+    if sidecar is not None:
+        require_regular_file(Path(sidecar), "sidecar")
     if foreign_reader(path) is not None:
         return _diagnose_foreign(path, sidecar, package_dirs)
     text, repaired = repair_declaration(description_text(path, package_dirs))

@@ -19,7 +19,7 @@ from xml.etree.ElementTree import Element
 from ..errors import ModelFormatError, ModelRepairWarning, ParastiffError
 from ..kinematics import Mechanism, load_normalized
 from ..modelfile import ClosureSpec, ModelExtension, has_extension, parse_urdf_xml, read_extension, read_sidecar
-from ..modelfile.limits import read_model_text, shown_path
+from ..modelfile.limits import read_model_text, require_regular_file, shown_path
 
 if TYPE_CHECKING:
     from .normalize import NormalizedModel
@@ -122,6 +122,7 @@ def description_text(path: str | Path, package_dirs: Iterable[str | Path] = ()) 
     if is_xacro(path):
         from ..xacro_expand import expand_xacro
 
+        require_regular_file(path, "model file")
         return expand_xacro(path, package_dirs)
     return read_description(path)
 

@@ -10,7 +10,9 @@ nesting level). docs/reliability.md lists them.
 from __future__ import annotations
 
 import errno
+import os
 import re
+import stat
 from pathlib import Path
 
 from ..errors import ModelFormatError
@@ -59,6 +61,32 @@ ROTATIONAL_STIFFNESS_RANGE = (1e-9, 1e15)
 """Accepted bending and torsion stiffnesses of joints [N m/rad]."""
 
 
+def require_regular_file(path: Path, what: str) -> None:
+    """Refuse, before anything opens it, a ``path`` that exists and is not a regular file.
+
+    Opening a FIFO blocks until a writer comes, and a device may never end; a missing file is
+    left to the reader, which names it.
+
+    Raises:
+        ModelFormatError: ``path`` is a FIFO, a device, a socket or a folder.
+
+    """
+    try:
+        info = os.stat(path)
+    except OSError:
+        return
+    if not stat.S_ISREG(info.st_mode):
+        kinds = (
+            (stat.S_ISFIFO, "a FIFO"),
+            (stat.S_ISDIR, "a folder"),
+            (stat.S_ISCHR, "a character device"),
+            (stat.S_ISBLK, "a block device"),
+            (stat.S_ISSOCK, "a socket"),
+        )
+        kind = next((name for test, name in kinds if test(info.st_mode)), "not a file")
+        raise ModelFormatError(f"{shown_path(path)}: cannot read {what}: it is {kind}, not a regular file")
+
+
 def read_model_text(path: Path, what: str) -> str:
     """The text of a model file or sidecar, checked: readable, at most :data:`MAX_FILE_BYTES`, UTF-8.
 
@@ -71,6 +99,7 @@ def read_model_text(path: Path, what: str) -> str:
 
     """
     source = shown_path(path)
+    require_regular_file(path, what)
     try:
         with open(path, "rb") as stream:
             data = stream.read(MAX_FILE_BYTES + 1)
