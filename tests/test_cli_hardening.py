@@ -381,7 +381,7 @@ def bad_files(tmp_path):
         (["info", "{d}/junk.urdf"], "malformed XML"),
         (["info", "nope"], "no built-in model named 'nope'"),
         (["check", "{d}/none.urdf"], "cannot read model file"),
-        (["check", "{d}"], "Is a directory"),
+        (["check", "{d}"], "it is a folder, not a regular file"),
         (["import", "{d}/bare.urdf", "-o", "{d}/out.urdf"], "no sidecar"),
         (["build", "nope"], "unknown built-in models nope"),
         (["map", "--x", "nan", "--steps", "3"], "--x: 'nan' is not finite"),
