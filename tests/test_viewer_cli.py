@@ -145,18 +145,23 @@ def test_bad_input_is_one_line(argv, message, capsys):
     assert err.startswith("parastiff: error:") and message in err and err.count("\n") == 1
 
 
-def test_sigint_stops_the_server_also_when_started_with_sigint_ignored():
-    # A background job of a shell without job control (or nohup) starts with SIGINT ignored, and
-    # Python then installs no KeyboardInterrupt; parastiff view takes SIGINT itself while serving.
+def start_view(**popen: object) -> subprocess.Popen:
+    """``parastiff view`` of the default model at POSE under WRENCH, in a session of its own (text pipes)."""
     code = "import sys; from parastiff.cli.main import main; sys.exit(main(sys.argv[1:]))"
-    proc = subprocess.Popen(
+    return subprocess.Popen(
         [sys.executable, "-c", code, "view", "--pose", POSE, "--wrench", WRENCH],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
         start_new_session=True,
-        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN),
+        **popen,
     )
+
+
+def test_sigint_stops_the_server_also_when_started_with_sigint_ignored():
+    # A background job of a shell without job control (or nohup) starts with SIGINT ignored, and
+    # Python then installs no KeyboardInterrupt; parastiff view takes SIGINT itself while serving.
+    proc = start_view(preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
     try:
         deadline = time.monotonic() + 120.0
         line = ""
@@ -196,14 +201,7 @@ def test_signal_stops_the_server(sig, status):
     its standard input end. Sockets are told apart by inode, so another server that
     takes the same port meanwhile (tests run in parallel on this machine) does not count.
     """
-    code = "import sys; from parastiff.cli.main import main; sys.exit(main(sys.argv[1:]))"
-    proc = subprocess.Popen(
-        [sys.executable, "-c", code, "view", "--pose", POSE, "--wrench", WRENCH],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        start_new_session=True,
-    )
+    proc = start_view()
     try:
         pid = None
         deadline = time.monotonic() + 120.0

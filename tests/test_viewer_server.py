@@ -231,8 +231,8 @@ def test_server_script_imports_only_meshcat():
                 imported.add(str(node.module).split(".")[0])
         return imported - set(sys.stdlib_module_names)
 
-    assert imports(SERVER_SCRIPT) == {"meshcat", "tornado"}  # tornado: Meshcat's own server, for the refusals
-    assert imports(SERVER_SCRIPT.with_name("origin_policy.py")) == set()  # loaded by path: the standard library only
+    assert imports(SERVER_SCRIPT) == {"meshcat"}
+    assert imports(SERVER_SCRIPT.with_name("origin_policy.py")) == {"tornado"}  # loaded by path: Meshcat's own tornado
 
 
 def test_url_host():

@@ -54,7 +54,7 @@ from ..errors import InvalidInputError, ParastiffError
 from ..reports.jsonout import strict
 from ..viewer._deps import meshcat_viewer_script
 from ..viewer.api import static_html
-from ..viewer.origin_policy import LOOPBACK_NAMES, allowed_hosts, refusal
+from ..viewer.origin_policy import LOOPBACK_NAMES, allowed_hosts, guard_application
 from .drawing import SceneDrawer
 from .mode_frames import mode_frames
 from .requests import BadRequest, Request, parse_body
@@ -327,40 +327,12 @@ class SceneSocket(tornado.websocket.WebSocketHandler):
         live.last_socket_closed = time.monotonic()
 
 
-class RefusedHandler(tornado.web.RequestHandler):
-    """A request the origin policy refuses (:mod:`parastiff.viewer.origin_policy`): its status and one JSON line."""
-
-    def initialize(self, status: int, reason: str) -> None:
-        """Keep the refusal."""
-        self.status, self.reason = status, reason
-
-    def prepare(self) -> None:
-        """Answer every method with the refusal."""
-        self.set_status(self.status)
-        self.set_header("Content-Type", "application/json; charset=utf-8")
-        self.set_header("Cache-Control", "no-store")
-        self.finish(json.dumps({"error": self.reason}))
-
-
-class GuardedApplication(tornado.web.Application):
-    """An application that routes a request only when :func:`~parastiff.viewer.origin_policy.refusal` lets it pass."""
-
-    allowed: frozenset[str] = LOOPBACK_NAMES
-
-    def find_handler(self, request: Any, **kwargs: Any) -> Any:
-        """The handler of the table, or :class:`RefusedHandler` for a foreign Host, a foreign Origin or a body not JSON."""
-        refused = refusal(request.method or "", request.path, request.headers, self.allowed)
-        if refused is not None:
-            return self.get_handler_delegate(request, RefusedHandler, {"status": refused[0], "reason": refused[1]})
-        return super().find_handler(request, **kwargs)
-
-
 def make_application(state: State) -> tornado.web.Application:
     """The Tornado application of the module docstring's table."""
     web = state.session.url.split("/static")[0]
     upstream = "ws://" + web.split("://", 1)[1] + "/"
     shared = {"state": state}
-    app = GuardedApplication(
+    app = tornado.web.Application(
         [
             (r"/", PageHandler),
             (r"/assets/(.*)", tornado.web.StaticFileHandler, {"path": str(frontend_dir())}),
@@ -380,8 +352,7 @@ def make_application(state: State) -> tornado.web.Application:
         websocket_max_message_size=16 * 1024 * 1024,
         log_function=lambda handler: None,  # no access log: the terminal shows the URL and warnings only
     )
-    app.allowed = state.allowed_hosts
-    return app
+    return guard_application(app, state.allowed_hosts)
 
 
 def bind(host: str, port: int | None) -> list[socket.socket]:

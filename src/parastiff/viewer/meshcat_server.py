@@ -26,18 +26,16 @@ from __future__ import annotations
 import argparse
 import errno
 import importlib.util
-import json
 import os
 import sys
 from pathlib import Path
 from typing import Any
 
-import tornado.web
 from meshcat.servers.zmqserver import ZMQWebSocketBridge
 
 
 def _origin_policy() -> Any:
-    """The module :mod:`parastiff.viewer.origin_policy` beside this file (standard library only), loaded by its path."""
+    """The module :mod:`parastiff.viewer.origin_policy` beside this file (standard library and tornado), loaded by its path."""
     spec = importlib.util.spec_from_file_location("parastiff_origin_policy", Path(__file__).with_name("origin_policy.py"))
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
@@ -46,20 +44,6 @@ def _origin_policy() -> Any:
 
 
 POLICY = _origin_policy()
-
-
-class Refused(tornado.web.RequestHandler):
-    """A request the origin policy refuses: its status and one JSON line."""
-
-    def initialize(self, status: int, reason: str) -> None:
-        """Keep the refusal."""
-        self.status, self.reason = status, reason
-
-    def prepare(self) -> None:
-        """Answer every method with the refusal."""
-        self.set_status(self.status)
-        self.set_header("Content-Type", "application/json; charset=utf-8")
-        self.finish(json.dumps({"error": self.reason}))
 
 
 LOOPBACK = "127.0.0.1"
@@ -86,16 +70,7 @@ class HostBridge(ZMQWebSocketBridge):  # meshcat has no type information
         """Meshcat's application, whose ``listen(port)`` binds ``web_host`` instead of every interface."""
         app = super().make_app()
         listen_everywhere = app.listen
-        allowed = POLICY.allowed_hosts(self.web_host)
-        route = app.find_handler
-
-        def find_handler(request: Any, **kwargs: Any) -> Any:
-            refused = POLICY.refusal(request.method or "", request.path, request.headers, allowed)
-            if refused is not None:
-                return app.get_handler_delegate(request, Refused, {"status": refused[0], "reason": refused[1]})
-            return route(request, **kwargs)
-
-        app.find_handler = find_handler
+        POLICY.guard_application(app, POLICY.allowed_hosts(self.web_host))
 
         def listen(port: int, **kwargs: Any) -> Any:
             try:

@@ -13,15 +13,20 @@ Origin of the attacker's name. So both the inspector and the Meshcat server it s
   Origin (a script, curl) is served when its Host is allowed;
 - a POST to ``/api/`` whose body is not ``application/json``: 415.
 
-This module uses the standard library only: the Meshcat server process loads it by path.
+This module imports the standard library and tornado only: the Meshcat server process (a
+script, with Meshcat's tornado) loads it by its path, and the inspector imports it.
 """
 
 from __future__ import annotations
 
 import ipaddress
+import json
 import socket
 from collections.abc import Iterable, Mapping
+from typing import Any
 from urllib.parse import urlsplit
+
+import tornado.web
 
 LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
 """Names of this machine that no other machine answers to."""
@@ -102,3 +107,32 @@ def _is_loopback_address(name: str) -> bool:
         return ipaddress.ip_address(name).is_loopback
     except ValueError:
         return False
+
+
+class RefusedHandler(tornado.web.RequestHandler):
+    """A request :func:`refusal` refuses: its status and one JSON line, whatever the method."""
+
+    def initialize(self, status: int, reason: str) -> None:
+        """Keep the refusal."""
+        self.status, self.reason = status, reason
+
+    def prepare(self) -> None:
+        """Answer every method with the refusal."""
+        self.set_status(self.status)
+        self.set_header("Content-Type", "application/json; charset=utf-8")
+        self.set_header("Cache-Control", "no-store")
+        self.finish(json.dumps({"error": self.reason}))
+
+
+def guard_application(app: tornado.web.Application, allowed: frozenset[str]) -> tornado.web.Application:
+    """Route a request of ``app`` to its handler only when :func:`refusal` lets it pass, else to :class:`RefusedHandler`."""
+    route = app.find_handler
+
+    def find_handler(request: Any, **kwargs: Any) -> Any:
+        refused = refusal(request.method or "", request.path, request.headers, allowed)
+        if refused is not None:
+            return app.get_handler_delegate(request, RefusedHandler, {"status": refused[0], "reason": refused[1]})
+        return route(request, **kwargs)
+
+    app.find_handler = find_handler  # type: ignore[method-assign]
+    return app
