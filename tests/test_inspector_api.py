@@ -315,3 +315,26 @@ def test_zero_wrench_answers_strict_json(server):
     assert "zero wrench" in panel["status"]["limb_shares"]
     status, answer = server.call("/api/map", {"plane": "xy", "pose": POSE, "wrench": [0.0] * 6, "steps": 5})
     assert status == 200 and answer["vwi_range"] is None
+
+
+@pytest.mark.slow  # 200 moves through a server process
+def test_the_saved_page_does_not_grow_with_moves(server):
+    # Every move recolours the limbs; the Meshcat server keeps one colour message per node (not one per
+    # move), so the static page after 200 moves is the size it had after 5 (within 5 %: digits differ).
+    def move(k: int) -> None:
+        status, _ = server.call("/api/inspect", {"pose": POSE, "wrench": [0, 0, -1 - k, 0.1 * (k % 7), 0, 0]})
+        assert status == 200
+
+    def page_size() -> int:
+        server.call("/api/heartbeat", {})  # after the coalesced drawing of the last move
+        status, text = server.call("/api/static", {"pose": POSE, "wrench": WRENCH})
+        assert status == 200
+        return len(text)
+
+    for k in range(5):
+        move(k)
+    early = page_size()
+    for k in range(5, 200):
+        move(k)
+    late = page_size()
+    assert abs(late - early) <= 0.05 * early, (early, late)

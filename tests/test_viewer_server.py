@@ -231,7 +231,7 @@ def test_server_script_imports_only_meshcat():
                 imported.add(str(node.module).split(".")[0])
         return imported - set(sys.stdlib_module_names)
 
-    assert imports(SERVER_SCRIPT) == {"meshcat"}
+    assert imports(SERVER_SCRIPT) == {"meshcat", "umsgpack"}  # umsgpack: Meshcat's own message format
     assert imports(SERVER_SCRIPT.with_name("origin_policy.py")) == {"tornado"}  # loaded by path: Meshcat's own tornado
 
 
@@ -261,3 +261,36 @@ def test_ipv6_loopback_host():
     # ::1 as /proc/net/tcp6 writes it: four 32-bit words, each in host byte order
     assert ("tcp6", "00000000000000000000000001000000", port) in sockets.values(), sockets
     assert gone(pid)
+
+
+@pytest.mark.slow  # 4800 commands through a server process
+def test_the_scene_a_new_page_receives_does_not_grow_with_property_updates():
+    # Meshcat's own server appends every set_property to its node and replays the list to each new
+    # page: the inspector recolours every limb at every move. Ours keeps the last message per
+    # property, so after 400 recolourings of six nodes the replayed scene is the size it had after
+    # 5 (within 5 %; the colours' digits differ, not their count).
+    import meshcat.geometry as g
+
+    from parastiff.viewer.meshcat_server import latest_per_property
+    from parastiff.viewer.session import ViewerSession
+
+    def scene_bytes(vis) -> int:
+        vis.window.zmq_socket.send(b"get_scene")
+        return len(vis.window.zmq_socket.recv())
+
+    with ViewerSession() as session:
+        vis = session.visualizer
+        for i in range(6):
+            vis[f"leg{i}"].set_object(g.Box([0.1, 0.1, 0.5]), g.MeshLambertMaterial(color=0x808080))
+        sizes = []
+        for move in range(400):
+            for i in range(6):
+                vis[f"leg{i}"].set_property("color", [move / 400, 0.2, 1 - move / 400, 1.0])
+                vis[f"leg{i}"].set_property("visible", bool(move % 2))
+            if move in (4, 399):
+                sizes.append((scene_bytes(vis), len(vis.static_html())))
+    (scene_early, page_early), (scene_late, page_late) = sizes
+    assert abs(scene_late - scene_early) <= 0.05 * scene_early, sizes
+    assert abs(page_late - page_early) <= 0.05 * page_early, sizes
+    messages = [b"\x83\xa4type\xacset_property\xa8property\xa5color\xa5value\x01"] * 3
+    assert latest_per_property(messages) == messages[:1]

@@ -14,6 +14,10 @@ does, and differs from it (meshcat 0.3.2) in two ways:
 - it answers only requests of its own: a Host that is a name of this server and, for a
   WebSocket upgrade, an Origin of its own (:mod:`parastiff.viewer.origin_policy`, loaded
   by path: this file runs as a script); a page on another site cannot drive the scene;
+- it keeps one message per property of a scene node, the last. Meshcat's server appends
+  every ``set_property`` to the node and sends the whole list to each new page: a slider
+  moved 2000 times in the inspector (a colour per limb per move) grew what a new page
+  receives from 39 KB to 7.9 MB, and the saved static page with it;
 - it exits when its standard input reaches end of file. The process that started
   it holds the write end of that pipe and never writes, so the end of file comes
   when that process closes it or is gone, however it ended (SIGKILL included).
@@ -31,6 +35,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import umsgpack
+from meshcat.servers.tree import find_node
 from meshcat.servers.zmqserver import ZMQWebSocketBridge
 
 
@@ -66,6 +72,14 @@ class HostBridge(ZMQWebSocketBridge):  # meshcat has no type information
         super().__init__(host=LOOPBACK)  # the base binds ZeroMQ to tcp://{host}:port
         self.web_url = f"http://{url_host(web_host)}:{self.fileserver_port}/static/"
 
+    def handle_zmq(self, frames: list[bytes]) -> None:
+        """Meshcat's handling of a command; then, for a ``set_property``, only the last message per property stays."""
+        super().handle_zmq(frames)
+        if len(frames) == 3 and frames[0] == b"set_property":
+            path = [part for part in frames[1].decode("utf-8").split("/") if part]
+            node = find_node(self.tree, path)
+            node.properties = latest_per_property(node.properties)
+
     def make_app(self) -> Any:
         """Meshcat's application, whose ``listen(port)`` binds ``web_host`` instead of every interface."""
         app = super().make_app()
@@ -82,6 +96,19 @@ class HostBridge(ZMQWebSocketBridge):  # meshcat has no type information
 
         app.listen = listen
         return app
+
+
+def latest_per_property(messages: list[bytes]) -> list[bytes]:
+    """The last ``set_property`` message (msgpack) of each property, in the order of those last messages."""
+    latest: dict[str, bytes] = {}
+    for message in messages:
+        try:
+            key = str(umsgpack.unpackb(message).get("property"))
+        except Exception:  # a message we cannot read is kept as it is
+            key = f"unread {len(latest)}"
+        latest.pop(key, None)
+        latest[key] = message
+    return list(latest.values())
 
 
 def stop_at_end_of_input(bridge: HostBridge) -> None:
