@@ -483,3 +483,15 @@ def test_a_fifo_as_model_or_sidecar_is_refused_before_it_is_opened(tmp_path, arg
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1 and ("not a regular file" in lines[0] or "no model file" in lines[0]), lines  # info, analyze: not a file
     assert not (tmp_path / "out.urdf").exists()
+
+
+def test_a_map_into_a_missing_folder_is_refused_before_it_is_computed(capsys, monkeypatch, tmp_path):
+    # The folder is checked first: the computation (here replaced by a failure) never starts.
+    import parastiff.workspace.maps as maps
+
+    def computed(*args, **kwargs):
+        raise AssertionError("the map was computed before its output folder was checked")
+
+    monkeypatch.setattr(maps, "vwi_map", computed)
+    code, _, err = run(capsys, "map", "--steps", "2001", "--out", str(tmp_path / "none" / "m"))
+    assert_one_line_error(code, err, "its folder does not exist")

@@ -195,13 +195,16 @@ def _index_summary(m: Any, written: list[Path], regular: float, as_json: bool) -
 
 
 def _check_output_base(base: Path) -> None:
-    """Refuse an --out that names something other than a regular file or a new path (a device, a FIFO, a folder).
+    """Refuse, before computing, an --out in a missing folder or naming something other than a file (a device, a FIFO, a folder).
 
     The files written are ``base`` + ``.npz``/``.csv``/``.png``; a base such as
     ``/dev/full`` would otherwise put them beside a device node.
     """
     import stat
 
+    folder = base.parent
+    if not folder.is_dir():  # said before the computation, not after it
+        raise InvalidInputError(f"--out {str(base)[:80]!r}: its folder does not exist ({str(folder)[:80]}); create it first")
     try:
         mode = base.stat().st_mode
     except FileNotFoundError:
