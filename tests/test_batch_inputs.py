@@ -156,3 +156,20 @@ def test_numpy_backend_counts_its_chunk_temporaries():
         10**6, 6, stiffness=False, forces=False, copied=False, solved=False, chunk_size=1 << 22, numpy_chunk=32768
     )
     assert base == 10**6 * 65 and with_numpy - base == 32768 * 3000
+
+
+def test_a_call_takes_at_most_half_of_the_available_memory_unless_told(paper_mech, tmp_path, monkeypatch):
+    # 3e7 poses with K and a copied input: 3e7 x 401 B = 12.0 GB of 16.4 GB available: over the default
+    # half (8.2 GB), under a share of 0.9 (the call then runs its check and goes on, so only the check
+    # is called here).
+    fake_system(tmp_path, monkeypatch, 16_000_000, v2=("max", "0"))
+    need = 30_000_000 * (65 + 288 + 48)
+    monkeypatch.delenv("PARASTIFF_MEMORY_SHARE", raising=False)
+    with pytest.raises(MemoryLimitError, match=r"needs 12\.0 GB but 16\.4 GB is available .* may take 50 % \(PARASTIFF_MEMORY_SHARE\)"):
+        memory.require_memory(need, "analyze_many of 30000000 poses")
+    monkeypatch.setenv("PARASTIFF_MEMORY_SHARE", "0.9")
+    memory.require_memory(need, "analyze_many of 30000000 poses")  # 12.0 <= 0.9 x 16.4 GB: accepted
+    for bad in ("0", "1.5", "half", "nan"):
+        monkeypatch.setenv("PARASTIFF_MEMORY_SHARE", bad)
+        with pytest.raises(InvalidInputError, match="PARASTIFF_MEMORY_SHARE"):
+            memory.require_memory(need, "analyze_many")

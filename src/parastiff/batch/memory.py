@@ -14,20 +14,28 @@ limit minus its usage) -- cgroup v2 ``/sys/fs/cgroup/memory.max`` and
 ``memory.usage_in_bytes``. These files are only read; a missing or unreadable one
 leaves that bound out (no bound at all: no check). The cgroup's usage counts its
 page cache, so the check errs on the side of refusing. Needs under 64 MiB are not
-checked (the files cost more to read than such a call takes).
+checked (the files cost more to read than such a call takes). A call may take at most
+a share of what is available, :data:`DEFAULT_SHARE` (a half: the rest of the machine, and
+what the caller does with the results, need memory too), or the share set in the
+environment variable ``PARASTIFF_MEMORY_SHARE`` (a number in (0, 1]).
 """
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
-from ..errors import MemoryLimitError
+from ..errors import InvalidInputError, MemoryLimitError
 
 MEMINFO = Path("/proc/meminfo")
 CGROUP_V2 = (Path("/sys/fs/cgroup/memory.max"), Path("/sys/fs/cgroup/memory.current"))
 CGROUP_V1 = (Path("/sys/fs/cgroup/memory/memory.limit_in_bytes"), Path("/sys/fs/cgroup/memory/memory.usage_in_bytes"))
 UNLIMITED_V1 = 1 << 62
 """cgroup v1 writes "no limit" as a number near 2^63; anything above this is taken as none."""
+
+DEFAULT_SHARE = 0.5
+"""The share of the available memory one batched call may take, unless ``PARASTIFF_MEMORY_SHARE`` says otherwise."""
+SHARE_VARIABLE = "PARASTIFF_MEMORY_SHARE"
 
 CHECK_FROM = 1 << 26
 """Needs below this [B] (64 MiB) are not checked: reading the files costs ~25 us, more than a small call's work."""
@@ -113,10 +121,30 @@ def require_memory(need: int, what: str) -> None:
     if need < CHECK_FROM:
         return
     free = available_bytes()
-    if free is not None and need > free:
+    share = memory_share()
+    if free is not None and need > share * free:
         raise MemoryLimitError(
-            f"{what} needs {_size(need)} but {_size(free)} is available (MemAvailable, cgroup limit); "
-            "analyse fewer poses per call, or leave out stiffness=True / forces=True",
+            f"{what} needs {_size(need)} but {_size(free)} is available (MemAvailable, cgroup limit), of which a call may take "
+            f"{100 * share:g} % ({SHARE_VARIABLE}); analyse fewer poses per call, or leave out stiffness=True / forces=True",
             required=need,
             available=free,
         )
+
+
+def memory_share() -> float:
+    """The share of the available memory a call may take: ``PARASTIFF_MEMORY_SHARE`` if set, else :data:`DEFAULT_SHARE`.
+
+    Raises:
+        InvalidInputError: the variable is not a number in (0, 1].
+
+    """
+    text = os.environ.get(SHARE_VARIABLE)
+    if text is None or not text.strip():
+        return DEFAULT_SHARE
+    try:
+        share = float(text)
+    except ValueError:
+        share = float("nan")
+    if not 0.0 < share <= 1.0:
+        raise InvalidInputError(f"{SHARE_VARIABLE}={text[:40]!r}: give the share of the available memory a call may take, in (0, 1]")
+    return share
