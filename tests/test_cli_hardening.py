@@ -495,3 +495,17 @@ def test_a_map_into_a_missing_folder_is_refused_before_it_is_computed(capsys, mo
     monkeypatch.setattr(maps, "vwi_map", computed)
     code, _, err = run(capsys, "map", "--steps", "2001", "--out", str(tmp_path / "none" / "m"))
     assert_one_line_error(code, err, "its folder does not exist")
+
+
+@pytest.mark.parametrize("wrench", ["1e300,0,0,0,0,0", "1e308,1e308,-1e308,1e308,1e308,1e308"])
+def test_an_overflowing_wrench_gives_no_traceback(tmp_path, wrench):
+    # The strain energies overflow to infinity: the weak-link ranking (which treats energies tied to
+    # 1e-9 as equal) must still order them, not fail on inf / inf.
+    done = subprocess.run(
+        [sys.executable, "-m", "parastiff", "analyze", "--wrench", wrench, "--json", "--breakdown"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
+    assert "Traceback" not in done.stderr and done.returncode in (0, 2), (done.returncode, done.stderr[-800:])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING, Any
@@ -311,10 +312,16 @@ class StiffnessResult:
         Energies equal to ``TIED_SHARE`` of the largest (a symmetric pose's legs agree to a few
         ulp, in an order that follows the last digits of the arithmetic) keep the mechanism's order.
         """
-        largest = max((r.energy for r in self.breakdown), default=0.0)
-        if not largest > 0:
-            return self.breakdown
-        return tuple(sorted(self.breakdown, key=lambda r: -round(r.energy / (largest * TIED_SHARE))))
+        largest = max((r.energy for r in self.breakdown if math.isfinite(r.energy)), default=0.0)
+        unit = largest * TIED_SHARE if largest > 0 else 1.0
+
+        def rank(row: EnergyShare) -> float:  # larger first; an infinite energy (an overflowing load) first, NaN last
+            if math.isnan(row.energy):
+                return math.inf
+            quantum = row.energy / unit
+            return -float(round(quantum)) if math.isfinite(quantum) else -quantum
+
+        return tuple(sorted(self.breakdown, key=rank))
 
     def limb_shares(self) -> dict[str, float]:
         """Every limb's share of the strain energy U_i / U (NaN when U = 0), in the mechanism's order."""
