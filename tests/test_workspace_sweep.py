@@ -42,6 +42,7 @@ def geometries():
 def test_the_worst_pose_is_the_same_with_either_backend(grid, geometries):
     # The numba and numpy kernels sum in different orders, so a symmetric pair of worst poses is
     # ordered differently by their last digits; the pose reported is the first of the tied ones.
+    require_module("numba", "pip install parastiff[fast]")
     stats = [chunk_stats(geometries[0], grid, 0, grid.size, np.array([0, 0, -1.0, 0, 0, 0]), backend=b) for b in ("numpy", "numba")]
     assert stats[0].worst_index == stats[1].worst_index
     assert stats[0].worst == pytest.approx(stats[1].worst, rel=1e-12)  # two summation orders of one K

@@ -255,11 +255,7 @@ def renamed_names(module: str, renames: Mapping[str, str], namespace: Mapping[st
 
     def __getattr__(name: str) -> Any:
         if name in renames:
-            warnings.warn(
-                f"{module}.{name} is now {renames[name]}; the old name will be removed in the next release",
-                DeprecationWarning,
-                stacklevel=2,
-            )
+            warn_renamed(f"{module}.{name}", renames[name])
             return namespace[renames[name]]
         raise AttributeError(f"module {module!r} has no attribute {name!r}")
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
-from ..errors import renamed_names
+from ..errors import warn_renamed
 from . import status
 from .geometry import BatchGeometry
 
@@ -40,9 +40,8 @@ else:
             globals()[name] = value
             return value
         if name == "BatchResult":  # the old name, for one release
-            return renamed_names(
-                __name__, {"BatchResult": "StiffnessBatchResult"}, {"StiffnessBatchResult": __getattr__("StiffnessBatchResult")}
-            )(name)
+            warn_renamed(f"{__name__}.BatchResult", "StiffnessBatchResult")
+            return __getattr__("StiffnessBatchResult")
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
