@@ -37,7 +37,7 @@ import numpy as np
 
 import parastiff
 from parastiff.batch import BatchGeometry, analyze_many
-from parastiff.batch.kernel_numba import threading_layer
+from parastiff.batch.kernels.numba_backend import threading_layer
 from parastiff.workspace import WorkspaceGrid, vwi_map
 from parastiff.workspace.sweep import SWEEP_CHUNK, sweep_designs
 from parastiff.workspace.tasks import chunk_stats

@@ -35,7 +35,7 @@ import numpy as np
 
 import parastiff
 from parastiff.batch import analyze_many
-from parastiff.kinematics.loaded_batch import analyze_many_loaded, loaded_geometry
+from parastiff.loads.batch import analyze_many_loaded, loaded_geometry
 from parastiff.payload import Payload
 
 

@@ -19,7 +19,7 @@ import time
 
 import parastiff
 from parastiff import fe
-from parastiff.paper import TABLE2
+from parastiff.model.paper import TABLE2
 
 
 def _time(fn, repeat):

@@ -11,7 +11,7 @@ ends, a tube, a rod and an actuator spring (six screws per leg, C_i = J^T C_tip 
 Batched (``--batch``, poses per call): ``mech.analyze_many(poses, W)`` with the numba
 backend on all cores, the same three machines interleaved: paper_6sps with its rods
 (the two-force kernel), with the flexure legs above (the kernel of
-``batch/_compiled_flexure.py``: per leg the axial term and the bending planes' and
+``batch/kernels/compiled_flexure.py``: per leg the axial term and the bending planes' and
 torsion's stiffness in closed form), and the precision_hexapod model (struts between
 flexures). Medians of ``--repeats`` calls after a warm-up (compiled, cached).
 """

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 import parastiff
-from parastiff.paper import TABLE2, TABLE3_FEA_MM, TABLE3_THEORY_MM
+from parastiff.model.paper import TABLE2, TABLE3_FEA_MM, TABLE3_THEORY_MM
 
 COMPONENTS = ("dx [mm]", "dy [mm]", "dz [mm]", "dthx [rad]", "dthy [rad]", "dthz [rad]")
 TO_PAPER_UNITS = np.array([1e3, 1e3, 1e3, 1.0, 1.0, 1.0])  # m -> mm for translations
@@ -18,7 +18,7 @@ TO_PAPER_UNITS = np.array([1e3, 1e3, 1e3, 1.0, 1.0, 1.0])  # m -> mm for transla
 _mech = parastiff.load("paper_6sps")
 
 
-def _row(case: parastiff.paper.PaperCase) -> dict[str, object]:
+def _row(case: parastiff.model.paper.PaperCase) -> dict[str, object]:
     result = _mech.at(case.pose).analyze(case.wrench)
     ours = result.deflection * TO_PAPER_UNITS
     theory = np.array(TABLE3_THEORY_MM[case.number])

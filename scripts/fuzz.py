@@ -531,7 +531,7 @@ def run_cases(cases: Iterator[Case], workdir: Path, jobs: int, progress: bool = 
     import parastiff.importing  # noqa: F401
     import parastiff.kinematics  # noqa: F401
 
-    parastiff.builtin.builtin_names()
+    parastiff.model.builtin.builtin_names()
     pending = iter(cases)
     running: list[Running] = []
     outcomes: list[Outcome] = []

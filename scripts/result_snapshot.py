@@ -60,8 +60,8 @@ def dump(path: str) -> None:
             out[f"{key}/vwi"] = np.array(res.vwi)
             out[f"{key}/cond"] = np.array(np.linalg.cond(np.asarray(res.stiffness_matrix)))
             for what, call in (
-                ("loaded", lambda: cfg.analyze_loaded(WRENCH, gravity=True)),
-                ("modes", lambda: cfg.modes()),
+                ("loaded", lambda cfg=cfg: cfg.analyze_loaded(WRENCH, gravity=True)),
+                ("modes", lambda cfg=cfg: cfg.modes()),
             ):
                 try:
                     value = call()
@@ -75,16 +75,25 @@ def dump(path: str) -> None:
                 else:
                     out[f"{key}/modes/f"] = np.asarray(value.frequencies)
         for what, call in (
-            ("many", lambda: mech.analyze_many(poses, WRENCH, stiffness=True)),
-            ("many_loaded", lambda: mech.analyze_many_loaded(poses, WRENCH, stiffness=True)),
-            ("many_modes", lambda: mech.frequencies_many(poses)),
+            ("many", lambda mech=mech, poses=poses: mech.analyze_many(poses, WRENCH, stiffness=True)),
+            ("many_loaded", lambda mech=mech, poses=poses: mech.analyze_many_loaded(poses, WRENCH, stiffness=True)),
+            ("many_modes", lambda mech=mech, poses=poses: mech.frequencies_many(poses)),
         ):
             try:
                 value = call()
             except parastiff.ParastiffError as exc:
                 out[f"{name}/{what}/error"] = np.array(type(exc).__name__)
                 continue
-            for field in ("status", "deflection", "vwi", "stiffness_matrix", "tangent_stiffness", "forces", "safety_factors", "frequencies"):
+            for field in (
+                "status",
+                "deflection",
+                "vwi",
+                "stiffness_matrix",
+                "tangent_stiffness",
+                "forces",
+                "safety_factors",
+                "frequencies",
+            ):
                 if hasattr(value, field) and getattr(value, field) is not None:
                     out[f"{name}/{what}/{field}"] = np.asarray(getattr(value, field))
     np.savez(path, **out)
@@ -104,7 +113,9 @@ def compare(first: str, second: str) -> int:
     before, after = np.load(first), np.load(second)
     problems = []
     if set(before.files) != set(after.files):
-        problems.append(f"keys differ: only before {sorted(set(before.files) - set(after.files))[:5]}, only after {sorted(set(after.files) - set(before.files))[:5]}")
+        problems.append(
+            f"keys differ: only before {sorted(set(before.files) - set(after.files))[:5]}, only after {sorted(set(after.files) - set(before.files))[:5]}"
+        )
     worst = 0.0
     for key in sorted(set(before.files) & set(after.files)):
         a, b = before[key], after[key]

@@ -27,7 +27,7 @@ import shutil
 import pytest
 
 import parastiff
-from parastiff.builtin import models_dir
+from parastiff.model.builtin import models_dir
 
 
 def require_module(name: str, hint: str) -> object:

@@ -17,7 +17,7 @@ import numpy as np
 import pinocchio as pin
 
 import parastiff
-from parastiff.builtin import xacro_dir
+from parastiff.model.builtin import xacro_dir
 
 SIDE = 0.4
 """a [m]."""

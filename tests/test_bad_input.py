@@ -164,8 +164,8 @@ def test_gimbal_lock_of_a_spherical_joint_is_detected(paper_mech):
 
 
 def test_failed_build_writes_nothing(tmp_path, monkeypatch):
-    from parastiff import build as build_module
-    from parastiff.builtin import BuiltinModel
+    from parastiff.model import build as build_module
+    from parastiff.model.builtin import BuiltinModel
 
     broken = BuiltinModel("broken", "stewart_gough.urdf.xacro", "", {"limb_types": "UPS,UPS"})  # five limbs short
     monkeypatch.setattr(build_module, "builtin_models", lambda: (broken,))

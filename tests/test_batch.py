@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.batch import BatchGeometry, analyze_many, status
+from parastiff.batch import BatchGeometry, analyze_many
+from parastiff.batch.kernels import status
 from parastiff.conventions import POSE_COORDINATES
 from parastiff.errors import InvalidInputError, UnreachablePoseError
 
@@ -206,8 +207,8 @@ def test_numba_kernel_odd_limb_count_large_angles_and_partial_blocks(paper_mech)
     # poses (a short last sub-block) cover them. Tolerance as in
     # test_backends_agree_on_a_large_batch: Cholesky vs eigen-decomposition, rounding only.
     require_module("numba", NUMBA_HINT)
-    from parastiff.batch.kernel_numba import evaluate_numba
-    from parastiff.batch.kernel_numpy import evaluate_numpy
+    from parastiff.batch.kernels.numba_backend import evaluate_numba
+    from parastiff.batch.kernels.numpy_reference import evaluate_numpy
 
     g = BatchGeometry.from_mechanism(paper_mech)
     turn = np.array([[0.8, -0.6, 0.0], [0.6, 0.8, 0.0], [0.0, 0.0, 1.0]])

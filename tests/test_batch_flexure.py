@@ -1,4 +1,4 @@
-"""The batched path on legs with flexure joints (batch/flexure.py, batch/_compiled_flexure.py) against the single-pose path."""
+"""The batched path on legs with flexure joints (batch/flexure.py, batch/kernels/compiled_flexure.py) against the single-pose path."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.batch import status
+from parastiff.batch.kernels import status
 from parastiff.errors import InvalidInputError
 from parastiff.stiffness.legs import JointCompliance, LegModel, Segment, Spring
 

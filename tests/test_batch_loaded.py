@@ -9,11 +9,11 @@ import pinocchio as pin
 import pytest
 
 import parastiff
-from parastiff.batch.loaded import UNSTABLE, LoadedGeometry
-from parastiff.batch.status import OK, UNREACHABLE
+from parastiff.batch.kernels.status import OK, UNREACHABLE
 from parastiff.errors import InvalidInputError
-from parastiff.kinematics.loaded_batch import analyze_many_loaded, loaded_geometry
-from parastiff.kinematics.loads import analyze_loaded
+from parastiff.loads.batch import analyze_many_loaded, loaded_geometry
+from parastiff.loads.batch_arrays import UNSTABLE, LoadedGeometry
+from parastiff.loads.pose import analyze_loaded
 from parastiff.payload import Payload
 
 pytest.importorskip("numba")

@@ -26,7 +26,8 @@ CHILD = r"""
 import multiprocessing, sys, threading
 import numpy as np
 import parastiff
-from parastiff.batch import analyze_many, kernel_numba
+from parastiff.batch import analyze_many
+from parastiff.batch.kernels import numba_backend as kernel_numba
 
 if sys.argv[1] == "forksafe":
     kernel_numba.load_tbb = lambda: False  # as on a machine without TBB
@@ -72,7 +73,7 @@ print("threads identical", flush=True)
 def test_forked_children_and_concurrent_threads_give_the_parents_numbers(tmp_path, mode, layer):
     require_module("numba", "pip install parastiff[fast]")
     if mode == "tbb":
-        from parastiff.batch.kernel_numba import load_tbb
+        from parastiff.batch.kernels.numba_backend import load_tbb
 
         if not load_tbb():
             require_module("tbb", "pip install parastiff[fast] (TBB, numba's fork- and thread-safe layer)")
@@ -93,7 +94,7 @@ def test_both_kernels_launch_under_the_lock_when_the_layer_is_not_thread_safe(mo
     # share one guard, the lock under workqueue (or a layer not yet started), nothing under tbb/omp.
     import contextlib
 
-    from parastiff.batch import kernel_numba
+    from parastiff.batch.kernels import numba_backend as kernel_numba
 
     monkeypatch.setattr(kernel_numba, "_layer", "workqueue")
     assert kernel_numba.launch_guard() is kernel_numba._LAUNCH_LOCK

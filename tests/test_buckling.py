@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from parastiff.stiffness.buckling import critical_load, euler_load
+from parastiff.loads.buckling import critical_load, euler_load
 
 E, I, L = 2.1e11, math.pi * 0.03**4 / 64.0, 0.6
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from parastiff.cli import main
-from parastiff.paper import TABLE2
+from parastiff.model.paper import TABLE2
 
 from . import reference
 

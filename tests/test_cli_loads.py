@@ -9,7 +9,7 @@ import pytest
 
 import parastiff
 from parastiff.cli.main import main
-from parastiff.kinematics.statics import solve_gravity_statics
+from parastiff.loads.statics import solve_gravity_statics
 from parastiff.payload import Payload
 
 

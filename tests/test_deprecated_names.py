@@ -10,9 +10,9 @@ import pytest
 RENAMED_CLASSES = [
     ("parastiff.batch", "BatchResult", "StiffnessBatchResult"),
     ("parastiff.batch.results", "BatchResult", "StiffnessBatchResult"),
-    ("parastiff.kinematics.loads", "LoadedAnalysis", "LoadedResult"),
-    ("parastiff.kinematics.modes", "Modes", "ModesResult"),
-    ("parastiff.kinematics.modes_batch", "FrequencyBatch", "FrequencyBatchResult"),
+    ("parastiff.loads.pose", "LoadedAnalysis", "LoadedResult"),
+    ("parastiff.modes.pose", "Modes", "ModesResult"),
+    ("parastiff.modes.batch", "FrequencyBatch", "FrequencyBatchResult"),
 ]
 
 
@@ -52,9 +52,9 @@ def test_the_loaded_batch_asks_for_its_stiffness_argument(paper_mech):
 
 def test_the_new_names_are_exported():
     from parastiff.batch import StiffnessBatchResult
-    from parastiff.kinematics.loads import LoadedResult
-    from parastiff.kinematics.modes import ModesResult
-    from parastiff.kinematics.modes_batch import FrequencyBatchResult
+    from parastiff.loads.pose import LoadedResult
+    from parastiff.modes.batch import FrequencyBatchResult
+    from parastiff.modes.pose import ModesResult
 
     assert {c.__name__ for c in (StiffnessBatchResult, LoadedResult, ModesResult, FrequencyBatchResult)} == {
         "StiffnessBatchResult",
@@ -62,3 +62,50 @@ def test_the_new_names_are_exported():
         "ModesResult",
         "FrequencyBatchResult",
     }
+
+
+def _old_module_paths() -> list[tuple[str, str]]:
+    import parastiff
+
+    return sorted(parastiff.MOVED_MODULES.items())
+
+
+@pytest.mark.parametrize("old, new", _old_module_paths(), ids=[old for old, _ in _old_module_paths()])
+def test_an_old_module_path_imports_the_moved_module_with_a_warning(old, new):
+    # A fresh interpreter: in this one the old path may already be in sys.modules from another test.
+    import subprocess
+    import sys
+
+    script = (
+        "import importlib, warnings\n"
+        "warnings.simplefilter('error')\n"
+        f"new = importlib.import_module({new!r})\n"
+        "try:\n"
+        f"    importlib.import_module({old!r})\n"
+        "except DeprecationWarning as warning:\n"
+        "    print(warning)\n"
+        "warnings.simplefilter('ignore')\n"
+        f"print(importlib.import_module({old!r}) is new)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120, check=False)
+    assert done.returncode == 0, done.stderr
+    warning, same = done.stdout.strip().splitlines()
+    import parastiff
+
+    # The first warning is the outermost moved package's (parastiff.modelfile before parastiff.modelfile.spec).
+    parts = old.split(".")
+    first = next(".".join(parts[:k]) for k in range(2, len(parts) + 1) if ".".join(parts[:k]) in parastiff.MOVED_MODULES)
+    assert warning == f"{first} is now {parastiff.MOVED_MODULES[first]}; the old name will be removed in the next release"
+    assert same == "True"
+
+
+def test_an_old_top_level_module_is_an_attribute_of_the_package_with_a_warning():
+    import sys
+
+    import parastiff
+    import parastiff.stiffness.indices
+
+    parastiff.__dict__.pop("indices", None)
+    sys.modules.pop("parastiff.indices", None)  # imported by another test in this process, it would not warn again
+    with pytest.warns(DeprecationWarning, match=r"parastiff\.indices is now parastiff\.stiffness\.indices"):
+        assert parastiff.indices is parastiff.stiffness.indices

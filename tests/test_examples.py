@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from parastiff.paper import TABLE2
+from parastiff.model.paper import TABLE2
 
 from . import reference
 

@@ -15,7 +15,7 @@ import pytest
 
 import parastiff
 from parastiff.conventions import POSE_COORDINATES
-from parastiff.paper import TABLE2
+from parastiff.model.paper import TABLE2
 from parastiff.stiffness import analyze_limb_sets
 
 AGREE = 1e-9

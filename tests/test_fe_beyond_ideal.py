@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from parastiff.paper import TABLE2
+from parastiff.model.paper import TABLE2
 
 pytestmark = pytest.mark.slow  # OpenSees: slow by nature, outside the daily loop (-m 'not slow')
 

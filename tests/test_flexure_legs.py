@@ -231,8 +231,8 @@ def test_energy_of_every_component_sums_to_half_the_work_of_the_wrench() -> None
 
 
 def test_flexures_hold_the_directions_no_actuator_holds() -> None:
-    from parastiff.build import render_template
-    from parastiff.builtin import xacro_dir
+    from parastiff.model.build import render_template
+    from parastiff.model.builtin import xacro_dir
 
     text = render_template(xacro_dir() / "stewart_gough.urdf.xacro", {"platform_radius": "0.0"})  # every leg through the centre
     mech = parastiff.load_mechanism_from_string(text, name="concurrent")

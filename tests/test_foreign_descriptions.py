@@ -374,7 +374,7 @@ def xacro_expanded_by_hand(tmp_path: Path) -> str:
 
 
 def test_xacro_package_description(tmp_path):
-    xacro_expand = pytest.importorskip("parastiff.xacro_expand", reason="parastiff.xacro_expand.expand_xacro is not there yet")
+    xacro_expand = pytest.importorskip("parastiff.model.xacro_expand", reason="parastiff.model.xacro_expand.expand_xacro is not there yet")
     text = xacro_expand.expand_xacro(XACRO_FILE, [XACRO])
     uris = re.findall(r'filename="package://mypkg/([^"]+)"', text)
     assert uris and all((XACRO / "mypkg" / uri).is_file() for uri in uris), uris  # every mesh it names is in the package

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 import parastiff
-from parastiff.modelfile.limits import MAX_ATTRIBUTES, MAX_TOML_DEPTH, MAX_XML_DEPTH
+from parastiff.model.limits import MAX_ATTRIBUTES, MAX_TOML_DEPTH, MAX_XML_DEPTH
 from parastiff.validation import quoted
 
 ROOT = Path(__file__).resolve().parents[1]

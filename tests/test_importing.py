@@ -207,8 +207,8 @@ def test_millimetres_with_unit_mm_give_the_same_stiffness(tmp_path, ups_text, up
 
 # 10. A design singular everywhere is reported as such, with its rank.
 def test_a_design_singular_everywhere_is_reported_with_its_rank(tmp_path):
-    from parastiff.build import render_template
-    from parastiff.builtin import xacro_dir
+    from parastiff.model.build import render_template
+    from parastiff.model.builtin import xacro_dir
 
     text = render_template(xacro_dir() / "stewart_gough.urdf.xacro", {"platform_radius": "0.0"})  # every leg through the centre
     mech = parastiff.load_mechanism_from_string(text, name="concurrent")

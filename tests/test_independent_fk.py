@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from parastiff.builtin import models_dir
+from parastiff.model.builtin import models_dir
 
 from .cases import POSES
 from .conftest import require_module

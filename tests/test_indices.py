@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from parastiff import indices
 from parastiff.errors import InvalidInputError
+from parastiff.stiffness import indices
 from parastiff.stiffness.assembly import scaled_condition_number
 
 RTOL = 1e-10

@@ -51,7 +51,7 @@ def test_analyze_answers_what_the_cli_prints(server):
 
 
 def test_inspect_adds_the_page_extras(server, paper_mech):
-    from parastiff.indices import translational_stiffness
+    from parastiff.stiffness.indices import translational_stiffness
 
     status, answer = server.call("/api/inspect", {"pose": POSE, "wrench": WRENCH, "ranges": True})
     assert status == 200

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.batch import status
-from parastiff.modelfile.quantities import parse_quantity
+from parastiff.batch.kernels import status
+from parastiff.model.quantities import parse_quantity
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
 MACHINING = (MODELS / "machining_hexapod.urdf").read_text(encoding="utf-8")
@@ -146,7 +146,7 @@ def test_bad_leg_data_is_refused_with_a_message(replacement, message):
 
 
 def test_sidecar_components_and_their_errors(tmp_path, paper_mech):
-    from parastiff.modelfile.sidecar import extension_from_mapping
+    from parastiff.model.sidecar import extension_from_mapping
 
     limb = {
         "name": "leg1",

@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.kinematics.loads import analyze_loaded, gravity_loads, two_force_legs
-from parastiff.kinematics.statics import solve_gravity_statics
+from parastiff.loads.equilibrium import solve_equilibrium
+from parastiff.loads.pose import analyze_loaded, gravity_loads, two_force_legs
+from parastiff.loads.statics import solve_gravity_statics
 from parastiff.payload import Payload
 from parastiff.spatial import matrix_to_rotation_vector, skew
-from parastiff.stiffness.equilibrium import solve_equilibrium
 from tests.cases import EXPECTED_MOBILITY
 
 LOADED_POSES = {
@@ -59,7 +59,7 @@ def test_tangent_stiffness_is_the_derivative_of_the_exact_equilibrium(name: str)
 
 
 def test_the_skew_part_of_the_tangent_stiffness_is_half_the_moment() -> None:
-    # Module docstring of stiffness/tangent.py: skew(K_T) = [[0, 0], [0, -[M]x / 2]] at equilibrium,
+    # Module docstring of loads/tangent.py: skew(K_T) = [[0, 0], [0, -[M]x / 2]] at equilibrium,
     # M the applied moment about P; a sum of products of numbers ~1e9: 1e-9 of |M|.
     cfg = parastiff.load("paper_6sps").at(pose_of("paper_6sps"))
     at = solve_equilibrium(two_force_legs(cfg), cfg.pose.rotation, np.array(cfg.reference_point), WRENCH)

@@ -9,12 +9,12 @@ import pytest
 
 import parastiff
 from parastiff.cli.main import main
-from parastiff.kinematics.loads import gravity_loads, two_force_legs
-from parastiff.kinematics.statics import solve_gravity_statics
+from parastiff.loads.equilibrium import PointLoads, residual_and_tangent, solve_equilibrium
+from parastiff.loads.pose import gravity_loads, two_force_legs
+from parastiff.loads.statics import solve_gravity_statics
+from parastiff.loads.tangent import asymmetry, elastic_stiffness, geometric_stiffness, load_stiffness
 from parastiff.spatial import matrix_to_rotation_vector, rotation_vector_to_matrix
 from parastiff.stiffness import move_tangent_stiffness, twist_transport
-from parastiff.stiffness.equilibrium import PointLoads, residual_and_tangent, solve_equilibrium
-from parastiff.stiffness.tangent import asymmetry, elastic_stiffness, geometric_stiffness, load_stiffness
 
 WRENCH = np.array([2e4, -1e4, -5e4, 800.0, 1500.0, -600.0])
 CASES = [

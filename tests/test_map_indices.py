@@ -10,7 +10,7 @@ import pytest
 import parastiff
 from parastiff.cli.main import main
 from parastiff.errors import InvalidInputError
-from parastiff.kinematics.loaded_batch import analyze_many_loaded
+from parastiff.loads.batch import analyze_many_loaded
 from parastiff.payload import Payload
 from parastiff.workspace.map_indices import MAP_INDICES, map_index
 from parastiff.workspace.maps import index_map

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.build import build_models, render_builtin, stale_models
-from parastiff.builtin import builtin_models, models_dir
+from parastiff.model.build import build_models, render_builtin, stale_models
+from parastiff.model.builtin import builtin_models, models_dir
 
 from .cases import POSES
 

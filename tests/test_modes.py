@@ -156,7 +156,7 @@ def test_a_massless_platform_is_refused_naming_its_links() -> None:
 
 
 def test_the_dominant_motion_is_named() -> None:
-    from parastiff.stiffness.modal import dominant_motion
+    from parastiff.modes.modal import dominant_motion
 
     assert dominant_motion(np.array([1.0, 0, 0, 0, 0.5 / 0.2, 0]), 0.2) == "x translation + pitch"
     assert dominant_motion(np.array([0, 0, 0, 0, 0, 1.0]), 0.2) == "yaw"
@@ -196,7 +196,7 @@ def test_repeated_frequencies_get_the_same_shapes_whatever_basis_lapack_returns(
     # basis of such a plane follows the last digits of its arithmetic, which differ between CPUs.
     # The shapes reported are the coordinate axes' projections: any rotation of a pair's basis gives
     # them back to rounding (1e-12 of the largest entry: a 6 x 6 Gram-Schmidt), the names exactly.
-    from parastiff.stiffness.modal import canonical_repeated_modes, generalized_modes
+    from parastiff.modes.modal import canonical_repeated_modes, generalized_modes
 
     modal = parastiff.load(name).home().modes().modal
     values, shapes = generalized_modes(modal.stiffness_matrix, modal.mass_matrix)

@@ -1,4 +1,4 @@
-"""What C/C++ code writes to file descriptors 1 and 2, captured by ``os.dup2`` (parastiff.native_output).
+"""What C/C++ code writes to file descriptors 1 and 2, captured by ``os.dup2`` (parastiff.model.native_output).
 
 The checks that nothing reaches the terminal run in a child Python whose real
 stdout and stderr the test reads: inside pytest, fds 1 and 2 are pytest's own
@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 import parastiff
-from parastiff.native_output import NativeOutput, captured_native_output, native_error_summary
+from parastiff.model.native_output import NativeOutput, captured_native_output, native_error_summary
 
 BROKEN_INERTIA_URDF = """<robot name="broken">
   <link name="base"><inertial><mass value="1"/><inertia ixx="1"/></inertial></link>
@@ -89,7 +89,7 @@ def test_nothing_reaches_the_terminal_and_buffered_c_output_is_kept():
     child = run_child(
         r"""
         import ctypes, json, os
-        from parastiff.native_output import captured_native_output
+        from parastiff.model.native_output import captured_native_output
         libc = ctypes.CDLL(None)
         with captured_native_output() as out:
             libc.printf(b"buffered printf\n")
@@ -115,7 +115,7 @@ def test_pinocchio_urdf_diagnostics_are_captured():
         f"""
         import json
         import pinocchio as pin
-        from parastiff.native_output import captured_native_output, native_error_summary
+        from parastiff.model.native_output import captured_native_output, native_error_summary
         with captured_native_output() as out:
             model = pin.buildModelFromXML({BROKEN_INERTIA_URDF!r})
         print(json.dumps([out.text, native_error_summary(out.text), model.nbodies]))

@@ -36,7 +36,7 @@ def test_wheel_finds_builtin_models_by_name(tmp_path):
     )
     script = (
         "import sys; sys.path.insert(0, sys.argv[1]);"
-        "import parastiff, parastiff.builtin as b;"
+        "import parastiff, parastiff.model.builtin as b;"
         "assert parastiff.__file__.startswith(sys.argv[1]), parastiff.__file__;"
         "print(b.data_root());"
         "assert (b.frontend_dir() / 'inspector.html').is_file();"

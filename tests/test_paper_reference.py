@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from parastiff.paper import TABLE2
+from parastiff.model.paper import TABLE2
 
 from . import reference
 

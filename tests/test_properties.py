@@ -20,8 +20,8 @@ from hypothesis import HealthCheck, Phase, assume, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 
 import parastiff  # noqa: E402
-from parastiff.build import render_template  # noqa: E402
-from parastiff.builtin import xacro_dir  # noqa: E402
+from parastiff.model.build import render_template  # noqa: E402
+from parastiff.model.builtin import xacro_dir  # noqa: E402
 from parastiff.spatial import Pose, rpy_to_matrix  # noqa: E402
 
 PHASES = (Phase.explicit, Phase.reuse, Phase.generate)  # no shrinking: a failure is reported as drawn, fast

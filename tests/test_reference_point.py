@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff import indices
 from parastiff.spatial import skew
 from parastiff.stiffness import (
     centre_of_stiffness,
+    indices,
     move_compliance,
     move_stiffness,
     move_twist,

@@ -9,7 +9,7 @@ import pytest
 
 import parastiff
 from parastiff import load_mechanism
-from parastiff.builtin import models_dir
+from parastiff.model.builtin import models_dir
 
 
 def _sidecar_for(text: str) -> str:

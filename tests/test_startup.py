@@ -20,7 +20,7 @@ import parastiff
 SRC = Path(parastiff.__file__).resolve().parents[1]
 HEAVY = ("numpy", "pinocchio")
 OPTIONAL = ("matplotlib", "meshcat", "dask", "distributed", "numba", "openseespy", "xacro")
-LAYERS = ("parastiff.viewer", "parastiff.fe", "parastiff.workspace", "parastiff.batch._compiled_kernels")
+LAYERS = ("parastiff.viewer", "parastiff.fe", "parastiff.workspace", "parastiff.batch.kernels.compiled")
 """Optional layers (the batch path is core; its compiled numba kernels are not)."""
 
 

@@ -8,7 +8,7 @@ import pytest
 
 import parastiff
 from parastiff.errors import EquilibriumError, InvalidInputError
-from parastiff.kinematics.statics import _least_energy, solve_gravity_statics
+from parastiff.loads.statics import _least_energy, solve_gravity_statics
 from parastiff.payload import Payload
 from tests.statics_by_hand import symmetric_home_statics
 

@@ -11,11 +11,11 @@ import pytest
 
 import parastiff
 from parastiff.cli.main import main
-from parastiff.kinematics.loads import analyze_loaded
-from parastiff.modelfile.sidecar import extension_from_mapping
-from parastiff.stiffness.buckling import critical_load, euler_load
+from parastiff.loads.buckling import critical_load, euler_load
+from parastiff.loads.pose import analyze_loaded
+from parastiff.loads.strength import buckling_load, column, leg_limit, safety_factor, yield_force
+from parastiff.model.sidecar import extension_from_mapping
 from parastiff.stiffness.legs import JointCompliance, LegModel, Segment, Spring
-from parastiff.stiffness.strength import buckling_load, column, leg_limit, safety_factor, yield_force
 
 E, D, SIGMA_Y = 2.1e11, 0.06, 355e6
 I_ROD = math.pi * D**4 / 64.0
@@ -68,7 +68,7 @@ def test_flexure_bending_stiffness_acts_as_end_springs() -> None:
 def test_the_buckling_curve_over_the_stroke() -> None:
     # Closed form for the rod: the same pi^2 E I / L^2 to rounding; the stepped leg's interpolant
     # within 1e-9 of the FE column at lengths between the nodes (measured 2e-10).
-    from parastiff.stiffness.buckling_curve import buckling_curve
+    from parastiff.loads.buckling_curve import buckling_curve
 
     curve = buckling_curve(rod(), 0.3, 0.6)
     assert curve is not None and curve.coefficients.size == 1

@@ -20,11 +20,11 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.builtin import models_dir
 from parastiff.errors import VisualGeometryWarning
-from parastiff.kinematics.visual_primitives import DISC_MARGIN, DISC_THICKNESS, TUBE_TO_ROD, disc
+from parastiff.model.builtin import models_dir
 from parastiff.viewer import VisualModel, build_scene, build_sweep
 from parastiff.viewer.animation import animation_tracks
+from parastiff.viewer.visual_primitives import DISC_MARGIN, DISC_THICKNESS, TUBE_TO_ROD, disc
 
 from .conftest import require_module
 

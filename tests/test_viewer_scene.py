@@ -262,8 +262,8 @@ def test_send_rejects_a_shape_it_cannot_draw():
     from .conftest import require_module
 
     require_module("meshcat", "pip install parastiff[viewer]")
-    from parastiff.kinematics.visuals import Shape
     from parastiff.viewer.send import DRAWN_KINDS, meshcat_geometry
+    from parastiff.viewer.visual_model import Shape
 
     for shape in (Shape("torus", (1.0, 0.1)), Shape("mesh", (1.0, 1.0, 1.0), "part.ply"), Shape("mesh", (1.0, 1.0, 1.0))):
         with pytest.raises(InvalidInputError) as caught:
@@ -335,9 +335,9 @@ def test_an_unknown_colouring_is_refused():
 def test_an_animated_mesh_keeps_its_own_scale():
     # A URDF mesh drawn with scale (0.001, 0.002, 0.003): the animation's scale track must carry
     # the same per-axis scale Meshcat is given when the scene is first drawn, not 1.
-    from parastiff.kinematics.visual_parts import Shape
     from parastiff.viewer.animation import Sweep
     from parastiff.viewer.scene import Scene, SceneObject, placement
+    from parastiff.viewer.visual_parts import Shape
 
     transform = np.eye(4)
     transform[:3, 3] = [0.1, 0.2, 0.3]

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from parastiff.batch import status
+from parastiff.batch.kernels import status
 from parastiff.cli.main import main
 from parastiff.errors import InvalidInputError
-from parastiff.indices import NORMALISED_WRENCH, VERTICAL_WRENCH
+from parastiff.stiffness.indices import NORMALISED_WRENCH, VERTICAL_WRENCH
 from parastiff.workspace import WorkspaceGrid, plane_grid, save_csv, save_npz, vwi_map
 from parastiff.workspace.figure7 import figure7_maps
 

@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.builtin import builtin_models, xacro_dir
 from parastiff.errors import ClusterError, InvalidInputError, ModelFormatError
+from parastiff.model.builtin import builtin_models, xacro_dir
 from parastiff.workspace import WorkspaceGrid, design_geometry, design_grid, sweep_designs
 from parastiff.workspace.designs import declared_arguments
 from parastiff.workspace.extremes import first_extreme

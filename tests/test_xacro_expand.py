@@ -1,4 +1,4 @@
-"""xacro files expanded without ROS, and package:// / file:// URIs resolved (parastiff.xacro_expand, parastiff.package_paths).
+"""xacro files expanded without ROS, and package:// / file:// URIs resolved (parastiff.model.xacro_expand, parastiff.model.package_paths).
 
 Every file is written under tmp_path: a package ``mypkg`` with ``urdf/leg.xacro``
 and ``meshes/x.stl``, found through ``package_dirs``, ``ROS_PACKAGE_PATH`` or the
@@ -14,8 +14,8 @@ import pytest
 import xacro.substitution_args as substitution_args
 
 from parastiff.errors import BuildError, ModelFormatError
-from parastiff.package_paths import PackageResolver
-from parastiff.xacro_expand import expand_xacro, find_package, resolve_package_uri
+from parastiff.model.package_paths import PackageResolver
+from parastiff.model.xacro_expand import expand_xacro, find_package, resolve_package_uri
 
 LEG = """<?xml version="1.0"?>
 <robot xmlns:xacro="http://www.ros.org/wiki/xacro">
@@ -133,7 +133,7 @@ def test_xacro_errors_are_one_line_naming_the_file(tmp_path):
 
 
 def test_build_errors_stay_build_errors(tmp_path):
-    from parastiff.build import render_template
+    from parastiff.model.build import render_template
 
     path = robot_file(tmp_path, '<robot xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:nomacro/></robot>')
     with pytest.raises(BuildError, match="xacro failed"):

@@ -19,12 +19,14 @@ attribute access too.
 from __future__ import annotations
 
 import importlib
+import importlib.abc
+import importlib.util
 import os
+import sys
 from collections.abc import Iterable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from .builtin import DEFAULT_MODEL, builtin_names, resolve_model
 from .errors import (
     AssemblyError,
     BuildError,
@@ -48,7 +50,9 @@ from .errors import (
     UnknownNameError,
     UnreachablePoseError,
     VisualGeometryWarning,
+    warn_renamed,
 )
+from .model.builtin import DEFAULT_MODEL, builtin_names, resolve_model
 
 if TYPE_CHECKING:
     from .importing import load_mechanism, load_mechanism_from_string
@@ -76,17 +80,15 @@ _LAZY = {
 _SUBMODULES = frozenset(
     {
         "batch",
-        "build",
-        "builtin",
         "cli",
         "conventions",
         "errors",
         "fe",
         "importing",
-        "indices",
         "kinematics",
-        "modelfile",
-        "paper",
+        "loads",
+        "model",
+        "modes",
         "screws",
         "spatial",
         "stiffness",
@@ -96,6 +98,69 @@ _SUBMODULES = frozenset(
     }
 )
 """Modules and subpackages reachable as ``parastiff.<name>`` without importing them first."""
+
+
+MOVED_MODULES = {
+    "parastiff.kinematics.loads": "parastiff.loads.pose",
+    "parastiff.kinematics.statics": "parastiff.loads.statics",
+    "parastiff.kinematics.loaded_batch": "parastiff.loads.batch",
+    "parastiff.batch.loaded": "parastiff.loads.batch_arrays",
+    "parastiff.stiffness.tangent": "parastiff.loads.tangent",
+    "parastiff.stiffness.equilibrium": "parastiff.loads.equilibrium",
+    "parastiff.stiffness.buckling": "parastiff.loads.buckling",
+    "parastiff.stiffness.buckling_curve": "parastiff.loads.buckling_curve",
+    "parastiff.stiffness.strength": "parastiff.loads.strength",
+    "parastiff.batch._loaded_kernel": "parastiff.batch.kernels.compiled_loaded",
+    "parastiff.kinematics.mass_matrix": "parastiff.modes.mass_matrix",
+    "parastiff.kinematics.body_inertia": "parastiff.modes.body_inertia",
+    "parastiff.kinematics.modes": "parastiff.modes.pose",
+    "parastiff.kinematics.modes_batch": "parastiff.modes.batch",
+    "parastiff.stiffness.modal": "parastiff.modes.modal",
+    "parastiff.kinematics.visuals": "parastiff.viewer.visual_model",
+    "parastiff.kinematics.visual_parts": "parastiff.viewer.visual_parts",
+    "parastiff.kinematics.visual_primitives": "parastiff.viewer.visual_primitives",
+    "parastiff.kinematics.visual_reader": "parastiff.viewer.visual_reader",
+    "parastiff.batch._compiled_kernels": "parastiff.batch.kernels.compiled",
+    "parastiff.batch._compiled_flexure": "parastiff.batch.kernels.compiled_flexure",
+    "parastiff.batch.kernel_numba": "parastiff.batch.kernels.numba_backend",
+    "parastiff.batch.kernel_numpy": "parastiff.batch.kernels.numpy_reference",
+    "parastiff.batch.status": "parastiff.batch.kernels.status",
+    "parastiff.batch.rotations": "parastiff.batch.kernels.rotations",
+    "parastiff.indices": "parastiff.stiffness.indices",
+    "parastiff.modelfile.limb_data": "parastiff.model.limb_data",
+    "parastiff.modelfile.limits": "parastiff.model.limits",
+    "parastiff.modelfile.quantities": "parastiff.model.quantities",
+    "parastiff.modelfile.sidecar": "parastiff.model.sidecar",
+    "parastiff.modelfile.spec": "parastiff.model.spec",
+    "parastiff.modelfile.xml_extension": "parastiff.model.xml_extension",
+    "parastiff.modelfile": "parastiff.model",
+    "parastiff.builtin": "parastiff.model.builtin",
+    "parastiff.build": "parastiff.model.build",
+    "parastiff.paper": "parastiff.model.paper",
+    "parastiff.xacro_expand": "parastiff.model.xacro_expand",
+    "parastiff.package_paths": "parastiff.model.package_paths",
+    "parastiff.native_output": "parastiff.model.native_output",
+}
+"""The module paths of the previous release and where each module is now; the old path works for one release."""
+
+
+class _MovedModuleFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+    """Imports an old module path as the module it names now, with a DeprecationWarning."""
+
+    def find_spec(self, fullname: str, path: object = None, target: object = None) -> importlib.machinery.ModuleSpec | None:
+        return importlib.util.spec_from_loader(fullname, self) if fullname in MOVED_MODULES else None
+
+    def create_module(self, spec: importlib.machinery.ModuleSpec) -> None:
+        return None  # a placeholder module, replaced in sys.modules by exec_module
+
+    def exec_module(self, module: object) -> None:
+        old = getattr(module, "__name__", "")
+        warn_renamed(old, MOVED_MODULES[old])
+        sys.modules[old] = importlib.import_module(MOVED_MODULES[old])
+
+
+if not any(isinstance(finder, _MovedModuleFinder) for finder in sys.meta_path):
+    sys.meta_path.insert(0, _MovedModuleFinder())  # before the path finder: a stale folder of an old install must not win
 
 
 def load(model: str | Path = DEFAULT_MODEL, sidecar: str | Path | None = None, package_dirs: Iterable[str | Path] = ()) -> Mechanism:
@@ -131,6 +196,8 @@ if not TYPE_CHECKING:  # type checkers read the imports above; a module __getatt
             value = getattr(importlib.import_module(_LAZY[name], __name__), name)
         elif name in _SUBMODULES:
             value = importlib.import_module(f".{name}", __name__)
+        elif f"{__name__}.{name}" in MOVED_MODULES:  # an old module path: the finder above warns
+            value = importlib.import_module(f"{__name__}.{name}")
         else:
             raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
         globals()[name] = value

@@ -38,3 +38,6 @@ MAX_CONDITION = 1e10
 """Largest scaled condition number of K accepted before a pose counts as singular."""
 
 __all__ = ["CLOSURE_TOLERANCE", "LENGTH_TOLERANCE", "MAX_CONDITION", "PLANES", "POSE_COORDINATES", "POSE_UNITS"]
+
+TWO_FORCE_TYPES = ("US", "UPS", "SS", "SPS")
+"""Limb types with ideal U or S joints at both ends: each transmits one force along A_i B_i."""

@@ -7,8 +7,8 @@
     >>> res.vwi[res.ok]                                # [1/J]
 
 Layers: :mod:`.geometry` (the plain arrays of a mechanism), :mod:`.closure`
-(rotations, free coordinates), :mod:`.kernel_numpy` (vectorised reference),
-:mod:`.kernel_numba` (fused compiled kernel), :mod:`.analyze` (validation,
+(rotations, free coordinates), :mod:`.kernels.numpy_reference` (vectorised reference),
+:mod:`.kernels.numba_backend` (fused compiled kernel), :mod:`.analyze` (validation,
 chunking, exact singularity decisions).
 """
 
@@ -18,8 +18,8 @@ import importlib
 from typing import TYPE_CHECKING, Any
 
 from ..errors import warn_renamed
-from . import status
 from .geometry import BatchGeometry
+from .kernels import status
 
 if TYPE_CHECKING:
     from .analyze import BACKENDS, analyze_many, as_poses, evaluate

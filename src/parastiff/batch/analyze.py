@@ -10,15 +10,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InvalidInputError, OptionalDependencyError
 from ..readonly import read_only_view
-from . import kernel_numba
 from .closure import solve_free_coordinates
 from .geometry import BatchGeometry
 from .inputs import callback, coordinate_names, flag, positive_int, positive_real, real_array, real_vector
 from .inputs import name as choose
-from .kernel_numpy import evaluate_numpy
+from .kernels import numba_backend
+from .kernels.numpy_reference import evaluate_numpy
+from .kernels.status import NONFINITE, OK, UNDECIDED, UNREACHABLE
 from .memory import require_memory, required_bytes
 from .results import StiffnessBatchResult, empty_outputs
-from .status import NONFINITE, OK, UNDECIDED, UNREACHABLE
 
 if TYPE_CHECKING:
     from ..kinematics.mechanism import Mechanism
@@ -74,8 +74,8 @@ def _solved(geometry: BatchGeometry, solve: Sequence[str] | None) -> tuple[str, 
 def _backend(name: str) -> str:
     choose(name, "backend", BACKENDS)
     if name == "auto":
-        return "numba" if kernel_numba.available() else "numpy"
-    if name == "numba" and not kernel_numba.available():
+        return "numba" if numba_backend.available() else "numpy"
+    if name == "numba" and not numba_backend.available():
         raise OptionalDependencyError("the numba backend needs numba: pip install parastiff[fast]")
     return name
 
@@ -115,7 +115,7 @@ def evaluate(
             for key, values in part.items():
                 out[key][i : i + NUMPY_CHUNK] = values
     else:
-        kernel_numba.evaluate_numba(geometry, poses, wrench, want_stiffness, want_forces, parallel, out=out)
+        numba_backend.evaluate_numba(geometry, poses, wrench, want_stiffness, want_forces, parallel, out=out)
         if len(poses) and out["status"].max() >= UNDECIDED:  # the kernel's internal codes (a max is cheaper than a search)
             flagged = np.flatnonzero(out["status"] >= UNDECIDED)
             codes = out["status"][flagged]

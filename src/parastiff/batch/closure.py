@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 
 from ..conventions import POSE_COORDINATES
 from .geometry import BatchGeometry
-from .rotations import rpy_matrices, rpy_rate_matrices
+from .kernels.rotations import rpy_matrices, rpy_rate_matrices
 
 Array = NDArray[np.float64]
 

@@ -22,7 +22,7 @@ from ..conventions import LENGTH_TOLERANCE, MAX_CONDITION, POSE_COORDINATES
 from ..readonly import freeze, read_only
 from ..stiffness.legs import stiffness_factors
 from .flexure import FlexureLegs, flexure_legs
-from .rotations import rpy_matrices, rpy_rate_matrices
+from .kernels.rotations import rpy_matrices, rpy_rate_matrices
 
 if TYPE_CHECKING:
     from ..kinematics.mechanism import Mechanism

@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import renamed_names, warn_renamed
-from .status import OK, SINGULAR, UNREACHABLE
+from .kernels.status import OK, SINGULAR, UNREACHABLE
 
 Array = NDArray[np.float64]
 
@@ -23,7 +23,7 @@ class StiffnessBatchResult:
             nothing was solved and the input was already a C-contiguous float64 array,
             a read-only view of the caller's array (no copy).
         wrench: W = (F [N]; M [N m]) at the platform reference point, base-frame axes.
-        status: N codes of :mod:`parastiff.batch.status` (0 ok, 1 unreachable, 2 singular).
+        status: N codes of :mod:`parastiff.batch.kernels.status` (0 ok, 1 unreachable, 2 singular).
         vwi: 1 / (W^T K^-1 W) [1/J] (eq. 17); NaN where status is not ok.
         deflection: D = K^-1 W = (dp [m]; dtheta [rad]), N x 6 (eq. 12); NaN where not ok.
         condition_number: scaled condition number of K (see

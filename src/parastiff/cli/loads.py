@@ -12,7 +12,7 @@ from .report import DisplayUnits, format_matrix
 
 if TYPE_CHECKING:
     from .. import Configuration
-    from ..kinematics.loads import LoadedResult
+    from ..loads.pose import LoadedResult
     from ..stiffness import ReferencePoint
 
 

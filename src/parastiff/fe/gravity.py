@@ -1,8 +1,8 @@
 """The FE cross-check of the gravity statics: legs with their own weight, a linear static OpenSees model.
 
-A model independent of the Pinocchio statics (:mod:`..kinematics.statics`): the
+A model independent of the Pinocchio statics (:mod:`..loads.statics`): the
 commanded configuration's joint centres and rigid bodies
-(:func:`..kinematics.body_inertia.configuration_bodies`: per leg the body that turns
+(:func:`..modes.body_inertia.configuration_bodies`: per leg the body that turns
 about the base joint, the tube, and the one that slides with the platform joint, the
 rod; each with the mass and centre of mass of the URDF's ``<inertial>`` elements).
 
@@ -55,8 +55,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FEAnalysisError, InvalidInputError
-from ..kinematics.body_inertia import RigidBody, configuration_bodies
-from ..kinematics.statics import StaticLoad, axial_compliance, solve_gravity_statics
+from ..loads.statics import StaticLoad, axial_compliance, solve_gravity_statics
+from ..modes.body_inertia import RigidBody, configuration_bodies
 from ..payload import gravity_vector
 from .builder import DomainBuilder
 from .engine import opensees

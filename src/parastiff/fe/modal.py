@@ -1,7 +1,7 @@
 """The FE modal check: the platform on its legs as an OpenSees model, ``eigen -fullGenLapack``.
 
 An OpenSees model built from the configuration's joint centres, leg stiffnesses and
-rigid bodies (:func:`parastiff.kinematics.body_inertia.configuration_bodies`), not
+rigid bodies (:func:`parastiff.modes.body_inertia.configuration_bodies`), not
 from M_x. OpenSees's ``mass`` is diagonal in global axes, so a rigid body of mass m
 and inertia I_c (principal moments I_1..I_3 along e_1..e_3) is carried by m/2 at a
 centre-of-mass node and, at +/- d e_j, point masses mu_j with
@@ -41,9 +41,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import FEAnalysisError
-from ..kinematics.body_inertia import RigidBody, configuration_bodies
-from ..kinematics.loads import two_force_legs
-from ..native_output import captured_native_output
+from ..loads.pose import two_force_legs
+from ..model.native_output import captured_native_output
+from ..modes.body_inertia import RigidBody, configuration_bodies
 from .engine import opensees
 from .geometry import perpendicular
 

@@ -32,7 +32,7 @@ from .engine import opensees
 from .geometry import perpendicular
 
 if TYPE_CHECKING:
-    from ..stiffness.equilibrium import Legs
+    from ..loads.equilibrium import Legs
 
 Vector = NDArray[np.float64]
 Matrix = NDArray[np.float64]
@@ -184,8 +184,8 @@ def compare_nonlinear(cfg: object, wrench: Vector, steps: int = 10) -> Nonlinear
 
     """
     from ..errors import InvalidInputError
-    from ..kinematics.loads import two_force_legs
-    from ..stiffness.equilibrium import solve_equilibrium
+    from ..loads.equilibrium import solve_equilibrium
+    from ..loads.pose import two_force_legs
 
     w = np.asarray(wrench, dtype=np.float64)
     if not np.abs(w).max() > 0.0:

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..paper import TABLE2, TABLE3_FEA_MM, TABLE3_THEORY_MM
+from ..model.paper import TABLE2, TABLE3_FEA_MM, TABLE3_THEORY_MM
 from .compare import NEAR_ZERO, Comparison, compare
 from .options import FEOptions, FramePlatform, ShellPlatform
 

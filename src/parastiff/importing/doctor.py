@@ -22,10 +22,10 @@ import pinocchio as pin
 from ..errors import ModelFormatError, ModelRepairWarning, ParastiffError
 from ..kinematics.joints import group_joints, joint_axis, joint_kind
 from ..kinematics.urdf_model import build_pinocchio_model
-from ..modelfile import has_extension, parse_urdf_xml, read_extension, read_sidecar
-from ..modelfile.limits import require_regular_file
-from ..modelfile.spec import DEFAULT_AXIS_TOLERANCE
-from ..modelfile.xml_extension import EXTENSION_TAGS
+from ..model import has_extension, parse_urdf_xml, read_extension, read_sidecar
+from ..model.limits import require_regular_file
+from ..model.spec import DEFAULT_AXIS_TOLERANCE
+from ..model.xml_extension import EXTENSION_TAGS
 from .load import default_sidecar, description_text, foreign_reader, is_readable_file, repair_declaration
 from .urdf_tree import drop_foreign_elements, read_continuous_as_revolute, repair_for_urdfdom
 

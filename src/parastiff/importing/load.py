@@ -18,8 +18,8 @@ from xml.etree.ElementTree import Element
 
 from ..errors import ModelFormatError, ModelRepairWarning, ParastiffError
 from ..kinematics import Mechanism, load_normalized
-from ..modelfile import ClosureSpec, ModelExtension, has_extension, parse_urdf_xml, read_extension, read_sidecar
-from ..modelfile.limits import read_model_text, require_regular_file, shown_path
+from ..model import ClosureSpec, ModelExtension, has_extension, parse_urdf_xml, read_extension, read_sidecar
+from ..model.limits import read_model_text, require_regular_file, shown_path
 
 if TYPE_CHECKING:
     from .normalize import NormalizedModel
@@ -120,7 +120,7 @@ def description_text(path: str | Path, package_dirs: Iterable[str | Path] = ()) 
     """The URDF text of ``path``: the file itself, or its xacro expansion (``$(find pkg)`` through ``package_dirs``)."""
     path = Path(path)
     if is_xacro(path):
-        from ..xacro_expand import expand_xacro
+        from ..model.xacro_expand import expand_xacro
 
         require_regular_file(path, "model file")
         return expand_xacro(path, package_dirs)

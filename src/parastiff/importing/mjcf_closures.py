@@ -26,7 +26,7 @@ from xml.etree.ElementTree import Element
 import numpy as np
 
 from ..errors import ModelFormatError
-from ..modelfile.spec import ClosureSpec, Point
+from ..model.spec import ClosureSpec, Point
 from ..spatial import matrix_to_rpy
 from .mjcf_document import Matrix, describe, reals
 

@@ -26,9 +26,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import ModelFormatError
-from ..modelfile.limits import read_model_text
-from ..modelfile.xml_extension import parse_xml
-from ..package_paths import resolve_package_uri
+from ..model.limits import read_model_text
+from ..model.package_paths import resolve_package_uri
+from ..model.xml_extension import parse_xml
 from ..spatial import matrix_to_rpy, rotation_between
 
 ORIENTATIONS = ("quat", "axisangle", "euler", "xyaxes", "zaxis")

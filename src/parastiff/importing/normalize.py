@@ -26,10 +26,10 @@ import pinocchio as pin
 from ..errors import AssemblyError, ModelFormatError, ModelTopologyError
 from ..kinematics.closure_gap import closure_angles, closure_gaps
 from ..kinematics.urdf_model import build_pinocchio_model
-from ..modelfile import ModelExtension
-from ..modelfile.limb_data import limb_elements
-from ..modelfile.spec import LENGTH_UNITS, ClosureSpec, Point
-from ..modelfile.xml_extension import EXTENSION_TAGS
+from ..model import ModelExtension
+from ..model.limb_data import limb_elements
+from ..model.spec import LENGTH_UNITS, ClosureSpec, Point
+from ..model.xml_extension import EXTENSION_TAGS
 from ..spatial import matrix_to_rpy
 from ..validation import listed, quoted
 from .assembly import ASSEMBLED, ASSEMBLY_ITERATIONS, assemble

@@ -43,7 +43,7 @@ from xml.etree.ElementTree import Element, SubElement
 import numpy as np
 
 from ..errors import ModelFormatError
-from ..modelfile.spec import ClosureSpec, Point
+from ..model.spec import ClosureSpec, Point
 from .load import ForeignDescription
 from .sdf_graph import WORLD, AxisLimit, Matrix, SdfGraph, SdfJoint, read_sdf_graph
 from .urdf_tree import WIDE_LIMIT

@@ -40,7 +40,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import ModelFormatError
-from ..modelfile.xml_extension import parse_xml
+from ..model.xml_extension import parse_xml
 from ..spatial import rpy_to_matrix
 from .urdf_tree import _quaternion_matrix
 

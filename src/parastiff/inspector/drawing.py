@@ -20,9 +20,9 @@ from ..viewer.send import send_scene, set_camera, set_visible, update_scene
 
 if TYPE_CHECKING:
     from ..kinematics import Configuration
-    from ..kinematics.visuals import VisualModel
     from ..stiffness import StiffnessResult
     from ..viewer.session import ViewerSession
+    from ..viewer.visual_model import VisualModel
 
 TOGGLED = {
     "arrows": (f"{ROOT}/limb_forces", f"{ROOT}/wrench"),

@@ -29,8 +29,8 @@ from .requests import BadRequest, Request
 from .service import PoseRefused
 
 if TYPE_CHECKING:
-    from ..kinematics.visuals import VisualModel
     from ..viewer.scene import Scene, SceneOptions
+    from ..viewer.visual_model import VisualModel
     from .service import Inspector
 
 FRAMES = 24

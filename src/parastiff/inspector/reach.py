@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 
 from ..batch import analyze_many
 from ..batch.geometry import BatchGeometry
-from ..batch.status import OK
+from ..batch.kernels.status import OK
 from ..conventions import POSE_COORDINATES, POSE_UNITS
 
 SAMPLES = 161

@@ -49,8 +49,8 @@ import tornado.netutil
 import tornado.web
 import tornado.websocket
 
-from ..builtin import frontend_dir
 from ..errors import InvalidInputError, ParastiffError
+from ..model.builtin import frontend_dir
 from ..reports.jsonout import strict
 from ..viewer._deps import meshcat_viewer_script
 from ..viewer.api import static_html
@@ -61,8 +61,8 @@ from .requests import BadRequest, Request, parse_body
 from .service import Inspector, PoseRefused
 
 if TYPE_CHECKING:
-    from ..kinematics.visuals import VisualModel
     from ..viewer.session import ViewerSession
+    from ..viewer.visual_model import VisualModel
 
 DEFAULT_PORT = 8765
 """The page's port unless told otherwise; the next free one of :data:`PORT_ATTEMPTS` is taken when it is busy."""

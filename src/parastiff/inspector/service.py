@@ -13,7 +13,7 @@ objects (SI units):
   ``"modes"`` (the natural frequencies of the pose, :mod:`.modes_panel`);
 - :meth:`~Inspector.map`: the VWI over a plane through the pose (the batch path,
   :func:`parastiff.workspace.maps.vwi_map`); ``pose_status`` holds the codes of
-  :mod:`parastiff.batch.status` (0 ok, 1 unreachable, 2 singular).
+  :mod:`parastiff.batch.kernels.status` (0 ok, 1 unreachable, 2 singular).
 
 A pose the mechanism cannot take raises :class:`PoseRefused`, which carries what
 the page shows (the message, the limb to blame).
@@ -30,8 +30,8 @@ import numpy as np
 from ..batch.geometry import BatchGeometry
 from ..conventions import DEFAULT_WRENCH, PLANES, POSE_COORDINATES, POSE_UNITS
 from ..errors import InconsistentPoseError, ParastiffError, SingularConfigurationError, UnreachablePoseError
-from ..indices import compliance_ellipsoids, rotational_stiffness, stiffness_range, translational_stiffness
 from ..reports.analysis import analysis_payload
+from ..stiffness.indices import compliance_ellipsoids, rotational_stiffness, stiffness_range, translational_stiffness
 from ..viewer.ellipsoids import drawn_factor
 from ..workspace.maps import vwi_map
 from .breakdown import breakdown_panel

@@ -23,12 +23,12 @@ from .flexure_limbs import flexure_limb_sets
 from .limb_batch import LimbBatch
 
 if TYPE_CHECKING:
+    from ..loads.pose import LoadCurve, LoadedResult
+    from ..modes.mass_matrix import MassMatrix
+    from ..modes.pose import ModesResult
     from ..payload import Payload
     from .limb import Limb
-    from .loads import LoadCurve, LoadedResult
-    from .mass_matrix import MassMatrix
     from .mechanism import Mechanism
-    from .modes import ModesResult
 
 Matrix = NDArray[np.float64]
 
@@ -349,29 +349,29 @@ class Configuration:
     ) -> LoadedResult:
         """The response to ``wrench`` with gravity and a payload: static load, sag, exact equilibrium, K_T (about P or ``about``).
 
-        See :func:`parastiff.kinematics.loads.analyze_loaded`.
+        See :func:`parastiff.loads.pose.analyze_loaded`.
         """
-        from .loads import analyze_loaded
+        from ..loads.pose import analyze_loaded
 
         return analyze_loaded(self, wrench, gravity=gravity, payload=payload, about=about)
 
     def load_deflection_curve(
         self, wrench: ArrayLike, scales: ArrayLike, gravity: ArrayLike | bool | None = None, payload: Payload | None = None
     ) -> LoadCurve:
-        """Linear and exact deflection under lambda ``wrench`` for each lambda of ``scales``; see :mod:`.loads`."""
-        from .loads import load_deflection_curve
+        """Linear and exact deflection under lambda ``wrench`` for each lambda of ``scales``; see :mod:`..loads.pose`."""
+        from ..loads.pose import load_deflection_curve
 
         return load_deflection_curve(self, wrench, scales, gravity=gravity, payload=payload)
 
     def mass_matrix(self, payload: Payload | None = None, leg_inertia: bool = True) -> MassMatrix:
-        """M_x of the platform (and ``payload``) on its legs (massless with ``leg_inertia=False``), about P in base axes; see :mod:`.mass_matrix`."""
-        from .mass_matrix import mass_matrix
+        """M_x of the platform (and ``payload``) on its legs (massless with ``leg_inertia=False``), about P in base axes; see :mod:`..modes.mass_matrix`."""
+        from ..modes.mass_matrix import mass_matrix
 
         return mass_matrix(self, payload, leg_inertia)
 
     def modes(self, payload: Payload | None = None, gravity: ArrayLike | bool | None = None, leg_inertia: bool = True) -> ModesResult:
-        """The six natural frequencies [Hz] and mode shapes on the elastic legs; see :mod:`.modes`."""
-        from .modes import configuration_modes
+        """The six natural frequencies [Hz] and mode shapes on the elastic legs; see :mod:`..modes.pose`."""
+        from ..modes.pose import configuration_modes
 
         return configuration_modes(self, payload=payload, gravity=gravity, leg_inertia=leg_inertia)
 

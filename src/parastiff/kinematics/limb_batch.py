@@ -10,6 +10,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from ..conventions import TWO_FORCE_TYPES
 from ..readonly import freeze, read_only
 from ..stiffness.legs import stiffness_factors
 from ..stiffness.two_force import TwoForceLimbs
@@ -48,10 +49,6 @@ class LimbBatch:
     base_points: NDArray[np.float64]
     two_force: bool
     flexure: bool = False
-
-
-TWO_FORCE_TYPES = ("US", "UPS", "SS", "SPS")
-"""Limb types with ideal U or S joints at both ends: each transmits one force along A_i B_i."""
 
 
 FLOAT_SPHERES = 3

@@ -8,8 +8,8 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import AssemblyError, InvalidInputError, LimbTypeError, ModelTopologyError
-from ..modelfile import ModelExtension
-from ..modelfile.spec import DEFAULT_AXIS_TOLERANCE, ClosureSpec, LimbSpec
+from ..model import ModelExtension
+from ..model.spec import DEFAULT_AXIS_TOLERANCE, ClosureSpec, LimbSpec
 from ..validation import listed, quoted
 from .closure_gap import closure_angles, closure_gaps
 from .joints import JointGroup, group_joints, joint_axis, joint_kind

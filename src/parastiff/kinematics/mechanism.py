@@ -15,7 +15,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..batch import BatchGeometry
 from ..conventions import LENGTH_TOLERANCE, POSE_COORDINATES
 from ..errors import InvalidInputError, ParastiffError, UnknownNameError
-from ..modelfile import ModelExtension
+from ..model import ModelExtension
 from ..readonly import read_only
 from ..screws import twist_rank
 from ..spatial import Pose
@@ -28,12 +28,13 @@ from .forward import solve_forward
 from .inverse import solve_at_pose
 from .limb import Limb
 from .limb_batch import LimbBatch, RevoluteSpheres, batch_limbs, revolute_spheres, two_force_limbs
+from .refine import closure_residuals
 
 if TYPE_CHECKING:
     from ..batch import StiffnessBatchResult
-    from ..batch.loaded import LoadedBatchResult
+    from ..loads.batch_arrays import LoadedBatchResult
+    from ..modes.batch import BatchInertia, FrequencyBatchResult
     from ..payload import Payload
-    from .modes_batch import BatchInertia, FrequencyBatchResult
 
 Array = NDArray[np.float64]
 
@@ -235,21 +236,21 @@ class Mechanism:
     def analyze_many_loaded(
         self, poses: ArrayLike, wrench: ArrayLike = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0), **options: Any
     ) -> LoadedBatchResult:
-        """Loaded batch of N poses (N x 6): K_T, leg forces and safety factors; see :func:`.loaded_batch.analyze_many_loaded`."""
-        from .loaded_batch import analyze_many_loaded
+        """Loaded batch of N poses (N x 6): K_T, leg forces and safety factors; see :func:`..loads.batch.analyze_many_loaded`."""
+        from ..loads.batch import analyze_many_loaded
 
         return analyze_many_loaded(self, poses, wrench, **options)
 
     @cached_property
     def batch_inertia(self) -> BatchInertia:
-        """The legs' screws and inertials the batched natural frequencies need (read once; see :mod:`.modes_batch`)."""
-        from .modes_batch import BatchInertia
+        """The legs' screws and inertials the batched natural frequencies need (read once; see :mod:`..modes.batch`)."""
+        from ..modes.batch import BatchInertia
 
         return BatchInertia.of(self)
 
     def frequencies_many(self, poses: ArrayLike, payload: Payload | None = None, **options: Any) -> FrequencyBatchResult:
-        """The six natural frequencies [Hz] of N poses (N x 6) in one call; see :func:`.modes_batch.frequencies_many`."""
-        from .modes_batch import frequencies_many
+        """The six natural frequencies [Hz] of N poses (N x 6) in one call; see :func:`..modes.batch.frequencies_many`."""
+        from ..modes.batch import frequencies_many
 
         return frequencies_many(self, poses, payload, **options)
 
@@ -284,6 +285,24 @@ class Mechanism:
             "design_rank": self.design_rank,
             "singular_design": self.design_rank < 6,
         }
+
+    def closure_jacobian(self, q: ArrayLike, model: pin.Model | None = None, data: pin.Data | None = None) -> NDArray[np.float64]:
+        """J_c, the closures' Jacobian at ``q`` over all of v (base axes; 3 rows per point closure, 6 per weld).
+
+        On ``model`` and ``data`` when given: a copy of this mechanism's model with other
+        inertias (a payload), as the loaded and modal analyses build; ``data`` then holds
+        the forward kinematics and joint Jacobians at ``q`` (:func:`.refine.closure_residuals`).
+        """
+        model = self.model if model is None else model
+        data = model.createData() if data is None else data
+        constraint_datas = pin.StdVec_RigidConstraintData()
+        for cm in self.constraint_models:
+            constraint_datas.append(cm.createData())
+        _, jacobian = closure_residuals(
+            model, data, self.constraint_models, constraint_datas, np.asarray(q, dtype=np.float64), jacobian=True
+        )
+        assert jacobian is not None
+        return jacobian
 
     def stroke(self, limb_name: str) -> list[float] | None:
         """[min, max] length |A B| [m] that the limb's prismatic limits allow, or None (US)."""

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pinocchio as pin
 
 from ..errors import ModelFormatError
-from ..native_output import captured_native_output, native_error_summary
+from ..model.native_output import captured_native_output, native_error_summary
 
 
 def build_pinocchio_model(text: str, source: str) -> pin.Model:

@@ -13,7 +13,7 @@ from the point A that a twist or wrench is about to the new point B:
   T^-1 = [[I, -[r]x], [0, I]] (the transport by -r).
 
 That is the transformation for an unloaded K. A loaded tangent stiffness K_T
-(:mod:`.tangent`) moves with one more term, :func:`move_tangent_stiffness`. With K = [[K_tt, K_tr], [K_rt, K_rr]]
+(:mod:`..loads.tangent`) moves with one more term, :func:`move_tangent_stiffness`. With K = [[K_tt, K_tr], [K_rt, K_rr]]
 about A, the blocks about B are K_tt, K_tr + K_tt [r]x and
 K_rr + [r]x^T K_tt [r]x + [r]x^T K_tr + K_rt [r]x.
 
@@ -48,7 +48,6 @@ from ..spatial import cross, skew
 from ..validation import finite_vector
 from .assembly import scaled_condition_number
 from .results import StiffnessResult
-from .tangent import load_stiffness
 
 if TYPE_CHECKING:
     from collections.abc import Mapping
@@ -61,6 +60,13 @@ PLATFORM_REFERENCE_POINT = "platform reference point"
 
 CENTRE_DEFINITION = "the point about which the coupling block K_tr is symmetric (Loncaric 1987)"
 """What :func:`centre_of_stiffness` finds, in one line (for reports and JSON)."""
+
+
+def load_stiffness(force: Vector, lever: Vector) -> Matrix:
+    """G = [[0, 0], [0, [F]x [r]x]]: how a force F [N] at r = c - P [m] fixed in the platform changes its moment about P."""
+    g = np.zeros((6, 6))
+    g[3:, 3:] = skew(force) @ skew(lever)
+    return g
 
 
 def twist_transport(offset: ArrayLike) -> Matrix:
@@ -90,7 +96,7 @@ def move_tangent_stiffness(k: ArrayLike, offset: ArrayLike, force: ArrayLike) ->
     The conservative congruence transformation for a change of reference point.
     ``k`` is K_T about A of a platform in equilibrium under an external load fixed in
     base axes whose force F [N] is applied at A (the legs' forces and any weight at
-    points fixed in the platform included, :mod:`.tangent`); the result is K_T about
+    points fixed in the platform included, :mod:`..loads.tangent`); the result is K_T about
     B for the same load applied at B (W_B = T^T W_A, the same equilibrium). Why: the
     platform's restoring wrench about B is W_B(x) = T(r(x))^T W_A(x), and r = B - A
     turns with the platform (dr = dtheta x r), so
@@ -103,7 +109,7 @@ def move_tangent_stiffness(k: ArrayLike, offset: ArrayLike, force: ArrayLike) ->
     of robotic hands and fingers", Int. J. Robotics Research 19(9): K_theta =
     J^T K_p J + K_g with K_g = (dJ^T/dtheta) f, for the joint-to-Cartesian map; here
     the map is T, which depends on the platform's orientation). A pure moment (F = 0)
-    moves by congruence. The term is -G(F, r) of :func:`.tangent.load_stiffness`:
+    moves by congruence. The term is -G(F, r) of :func:`load_stiffness`:
     applying F at B instead of A is a load at the lever r fixed in the platform.
     Not symmetrised: K_T is not symmetric under a moment.
     """

@@ -20,13 +20,13 @@ The scene is plain data (:func:`build_scene`); Meshcat is imported only to draw 
 
 from __future__ import annotations
 
-from ..kinematics.visuals import VisualModel
 from .animation import Sweep, build_sweep, interpolate_poses
 from .api import close_default_session, default_session, show, show_sweep, static_html, write_static_html, write_static_sweep
 from .arrows import Arrow, ArrowStyle
 from .colors import COMPRESSION, TENSION, ForceColormap
 from .scene import Scales, Scene, SceneObject, SceneOptions, build_scene
 from .session import ViewerServerError, ViewerSession
+from .visual_model import VisualModel
 
 __all__ = [
     "Arrow",

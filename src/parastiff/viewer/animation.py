@@ -20,9 +20,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..errors import InvalidInputError
-from ..kinematics.visuals import VisualModel
 from ..spatial import matrix_to_quaternion
 from .scene import Scales, Scene, SceneOptions, build_scene, placement, scales
+from .visual_model import VisualModel
 
 if TYPE_CHECKING:
     from ..kinematics import Configuration, Mechanism

@@ -16,8 +16,8 @@ from .session import ViewerSession
 
 if TYPE_CHECKING:
     from ..kinematics import Configuration
-    from ..kinematics.visuals import VisualModel
     from ..stiffness import StiffnessResult
+    from .visual_model import VisualModel
 
 _DEFAULT_SESSION: ViewerSession | None = None
 

@@ -1,7 +1,7 @@
 """Compliance ellipsoids as scene objects: a unit sphere stretched along the ellipsoid's axes.
 
 The ellipsoid {C x : |x| = 1} of a 3 x 3 compliance block C (semi-axes the
-eigenvalues of C along its eigenvectors, see :func:`parastiff.indices.compliance_ellipsoids`)
+eigenvalues of C along its eigenvectors, see :func:`parastiff.stiffness.indices.compliance_ellipsoids`)
 is drawn at the platform reference point p with the 4x4 placement
 T = [Q diag(factor * a), p; 0 1]: Q the axes as columns, a the semi-axes, so a drawn
 semi-axis is ``factor`` times the compliance it stands for. The factor is a
@@ -15,9 +15,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..kinematics.visuals import Shape
 from .colors import RGB
 from .scene import ROOT, SceneObject
+from .visual_model import Shape
 
 UNIT_SPHERE = Shape("sphere", (1.0,))
 """A sphere of radius 1 [m], scaled per axis by the placement."""

@@ -22,8 +22,8 @@ from .scene import SceneOptions
 
 if TYPE_CHECKING:
     from ..kinematics import Configuration
-    from ..kinematics.modes import ModesResult
-    from ..kinematics.visuals import VisualModel
+    from ..modes.pose import ModesResult
+    from .visual_model import VisualModel
 
 DEFAULT_AMPLITUDE_FRACTION = 0.1
 """Default largest platform-joint displacement drawn, as a fraction of the mechanism's characteristic length."""

@@ -25,10 +25,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..errors import InvalidInputError
-from ..kinematics.visuals import UNIT_CONE, UNIT_CYLINDER, Shape, VisualModel
 from ..spatial import rotation_vector_to_matrix
 from .arrows import Arrow, ArrowStyle
 from .colors import EXTERNAL_FORCE, EXTERNAL_MOMENT, GHOST, RGB, EnergyColormap, ForceColormap
+from .visual_model import UNIT_CONE, UNIT_CYLINDER, Shape, VisualModel
 
 if TYPE_CHECKING:
     from ..kinematics import Configuration

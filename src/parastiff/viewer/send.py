@@ -17,12 +17,12 @@ from typing import Any, ParamSpec, TypeVar
 import numpy as np
 
 from ..errors import InvalidInputError
-from ..kinematics.visuals import Shape
 from ._deps import import_meshcat
 from .animation import Sweep, animation_tracks
 from .colors import to_hex
 from .scene import ROOT, Scene, SceneObject, placement
 from .session import ViewerServerError
+from .visual_model import Shape
 
 # Where Meshcat's default camera sits, in its y-up "rotated" frame [m] (base-frame
 # x, z, -y): in front of and above the mechanism, looking at the origin (which

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from ..files import write_together
-from ..kinematics.loads import LoadCurve
+from ..loads.pose import LoadCurve
 from .plot import _pyplot, figure_png
 
 COMPONENTS = ("dx", "dy", "dz", "rx", "ry", "rz")

@@ -10,10 +10,10 @@ import defusedxml
 import defusedxml.minidom
 
 from ..batch import BatchGeometry
-from ..build import render_template
-from ..builtin import builtin_models, xacro_dir
 from ..errors import InvalidInputError, ModelFormatError, UnknownModelError
 from ..importing import load_mechanism_from_string
+from ..model.build import render_template
+from ..model.builtin import builtin_models, xacro_dir
 
 ALIASES = {"beta0": ("base_beta0", "platform_beta0")}
 """Design parameters that set several template arguments at once: ``beta0`` sets

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ..files import make_folder, write_together
-from ..indices import NORMALISED_WRENCH, VERTICAL_WRENCH
+from ..stiffness.indices import NORMALISED_WRENCH, VERTICAL_WRENCH
 from .maps import WorkspaceMap, vwi_map
 from .plot import png_bytes
 

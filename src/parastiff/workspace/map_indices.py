@@ -9,7 +9,7 @@ is the one place where an index is added: write its function (N x 6 poses and th
 
 - ``vwi``: 1 / (W^T K^-1 W) [1/J] (eq. 17), :func:`~parastiff.batch.analyze_many`; the default.
 - ``safety_factor``: the smallest leg safety factor under gravity and W (buckling and
-  yield, :mod:`parastiff.stiffness.strength`), :func:`~parastiff.kinematics.loaded_batch.analyze_many_loaded`;
+  yield, :mod:`parastiff.loads.strength`), :func:`~parastiff.loads.batch.analyze_many_loaded`;
   NaN where no leg's limit is known.
 - ``stiffness_change``: lambda_min(S K_T,sym S) / lambda_min(S K_e S) - 1, the relative change
   from load of the smallest eigenvalue of the stiffness (S scales rotations by the
@@ -56,7 +56,7 @@ class MapIndex:
         label: the colour bar's label (with its unit).
         unit: its unit ("1" for a ratio).
         best: "max" or "min": which value the map's best pose has.
-        evaluate: (mechanism, N x 6 poses, load) -> (N values, N status codes of :mod:`parastiff.batch.status`).
+        evaluate: (mechanism, N x 6 poses, load) -> (N values, N status codes of :mod:`parastiff.batch.kernels.status`).
 
     """
 
@@ -75,7 +75,7 @@ def _vwi(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[n
 
 
 def _loaded(mech: Mechanism, poses: Array, load: MapLoad, stiffness: bool = True):
-    from ..kinematics.loaded_batch import analyze_many_loaded
+    from ..loads.batch import analyze_many_loaded
 
     return analyze_many_loaded(mech, poses, load.wrench, gravity=load.gravity, payload=load.payload, stiffness=stiffness)  # type: ignore[arg-type]
 

@@ -73,7 +73,7 @@ class WorkspaceMap:
         wrench: W = (F [N]; M [N m]).
         vwi: (len(v), len(u)) [1/J]; NaN where unreachable or singular.
         deflection: (len(v), len(u), 6) D = K^-1 W [m, rad].
-        status: (len(v), len(u)) codes of :mod:`parastiff.batch.status`.
+        status: (len(v), len(u)) codes of :mod:`parastiff.batch.kernels.status`.
         poses: (len(v), len(u), 6) poses analysed (solved coordinates filled in).
         index: the index ``vwi`` holds (:mod:`.map_indices`): "vwi" by default, else
             another index's values there (and ``deflection`` NaN).

@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 from ..batch import BatchGeometry, evaluate
 from ..batch.closure import solve_free_coordinates
-from ..batch.status import OK
+from ..batch.kernels.status import OK
 from .extremes import TIED, first_extreme
 from .grid import WorkspaceGrid
 

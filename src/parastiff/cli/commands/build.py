@@ -16,7 +16,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
-    from ...build import build_models
+    from ...model.build import build_models
 
     for path in build_models(args.names or None, args.out):
         print(f"wrote {path}")

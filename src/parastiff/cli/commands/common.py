@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 
 from ... import conventions
-from ...builtin import DEFAULT_MODEL
+from ...model.builtin import DEFAULT_MODEL
 from ...reports.jsonout import print_json
 from ..argparser import NumbersOption
 from ..parsing import GRAVITY_ALONE

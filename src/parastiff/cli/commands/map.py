@@ -96,7 +96,7 @@ def _steps(text: str) -> tuple[int, int]:
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
     from ... import load
-    from ...batch.status import OK
+    from ...batch.kernels.status import OK
     from ...workspace.maps import save_map, vwi_map
     from ...workspace.progress import ProgressBar
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ...builtin import builtin_models
+from ...model.builtin import builtin_models
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

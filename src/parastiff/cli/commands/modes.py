@@ -10,7 +10,7 @@ from .common import add_gravity_payload_arguments, add_model_argument, add_pose_
 
 if TYPE_CHECKING:
     from ... import Configuration
-    from ...kinematics.modes import ModesResult
+    from ...modes.pose import ModesResult
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

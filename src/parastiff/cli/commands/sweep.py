@@ -7,9 +7,9 @@ import re
 import sys
 from typing import TYPE_CHECKING, Any
 
-from ...builtin import DEFAULT_MODEL
 from ...conventions import POSE_COORDINATES
 from ...errors import InvalidInputError, ParastiffError
+from ...model.builtin import DEFAULT_MODEL
 from ...reports.jsonout import undefined, vwi_reason
 from ..argparser import NumbersOption
 from ..parsing import check_count, parse_count, parse_number, parse_pose, parse_vector

@@ -6,8 +6,8 @@ import argparse
 from typing import Any
 
 from ... import load
-from ...builtin import DEFAULT_MODEL
 from ...errors import InvalidInputError
+from ...model.builtin import DEFAULT_MODEL
 from ..parsing import check_count, check_number, parse_gravity, parse_payload, parse_pose, parse_vector
 from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, print_json
 

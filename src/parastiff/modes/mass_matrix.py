@@ -3,7 +3,7 @@
 The kinetic energy of the tree is T = v^T M(q) v / 2 with M(q) the joint-space mass
 matrix (``pin.crba``: the platform, the payload and every leg link). The loops allow
 only the joint velocities v with J_c v = 0 (J_c the closures' Jacobian,
-:func:`~.refine.closure_residuals`). For the natural frequencies every leg is
+:func:`~..kinematics.refine.closure_residuals`). For the natural frequencies every leg is
 elastic along its axis, so
 
 - an actuated leg's prismatic joint is left free: it is the coordinate of the leg's
@@ -40,17 +40,16 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from ..conventions import TWO_FORCE_TYPES
 from ..errors import InvalidInputError, SingularConfigurationError
+from ..loads.statics import loaded_model
 from ..readonly import read_only
-from .limb_batch import TWO_FORCE_TYPES
-from .refine import closure_residuals
-from .statics import loaded_model
 
 if TYPE_CHECKING:
+    from ..kinematics.configuration import Configuration
+    from ..kinematics.limb import Limb
+    from ..kinematics.mechanism import Mechanism
     from ..payload import Payload
-    from .configuration import Configuration
-    from .limb import Limb
-    from .mechanism import Mechanism
 
 Matrix = NDArray[np.float64]
 
@@ -129,11 +128,7 @@ def mass_matrix(cfg: Configuration, payload: Payload | None = None, leg_inertia:
     data = model.createData()
     q = np.array(cfg.q)
     joint_mass = pin.crba(model, data, q)
-    cds = pin.StdVec_RigidConstraintData()
-    for cm in mech.constraint_models:
-        cds.append(cm.createData())
-    _, closures = closure_residuals(model, data, mech.constraint_models, cds, q, jacobian=True)
-    assert closures is not None
+    closures = mech.closure_jacobian(q, model, data)
     stretch = _virtual_stretch_columns(mech, cfg, closures.shape[0])
     constraint = np.hstack([closures, stretch])
     platform = pin.getFrameJacobian(model, data, mech.platform_frame_id, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)

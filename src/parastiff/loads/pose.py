@@ -7,13 +7,13 @@
 - the sag D_g = K^-1 W_g, with W_g the wrench the legs' axial forces hold under
   gravity (the platform's and payload's weight plus the legs' transverse reactions);
 - the exact equilibrium with the actuators locked at the commanded lengths
-  (:mod:`..stiffness.equilibrium`), the tangent stiffness K_T there
-  (:mod:`..stiffness.tangent`), and how far the linear deflection K^-1 (W + W_g)
+  (:mod:`..loads.equilibrium`), the tangent stiffness K_T there
+  (:mod:`..loads.tangent`), and how far the linear deflection K^-1 (W + W_g)
   is from the exact one;
 - K_T at the commanded pose with the leg forces of the linear statics (first order
-  in the load: what the batched path evaluates, :mod:`..batch.loaded`);
+  in the load: what the batched path evaluates, :mod:`..loads.batch_arrays`);
 - every leg's buckling load, yield force and safety factor under those leg forces
-  at the commanded lengths (:mod:`..stiffness.strength`; the exact equilibrium's
+  at the commanded lengths (:mod:`..loads.strength`; the exact equilibrium's
   forces differ from them by the order of the leg strain).
 
 Gravity enters the exact equilibrium as point forces fixed in direction at points
@@ -39,18 +39,18 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..errors import EquilibriumError, InvalidInputError, renamed_names
 from ..payload import Payload
-from ..stiffness.buckling_curve import BucklingCurve, buckling_curve
-from ..stiffness.equilibrium import Equilibrium, Legs, PointLoads, solve_equilibrium
 from ..stiffness.reference_point import ReferencePoint, move_tangent_stiffness, move_twist, move_wrench
 from ..stiffness.results import StiffnessResult
-from ..stiffness.strength import LegLimit, leg_limit
-from ..stiffness.tangent import asymmetry, elastic_stiffness, geometric_stiffness, symmetric_part
 from ..validation import finite_vector
+from .buckling_curve import BucklingCurve, buckling_curve
+from .equilibrium import Equilibrium, Legs, PointLoads, solve_equilibrium
 from .statics import StaticLoad, axial_compliance, solve_gravity_statics
+from .strength import LegLimit, leg_limit
+from .tangent import asymmetry, elastic_stiffness, geometric_stiffness, symmetric_part
 
 if TYPE_CHECKING:
-    from .configuration import Configuration
-    from .mechanism import Mechanism
+    from ..kinematics.configuration import Configuration
+    from ..kinematics.mechanism import Mechanism
 
 Vector = NDArray[np.float64]
 Matrix = NDArray[np.float64]
@@ -336,7 +336,7 @@ def commanded_tangent(cfg: Configuration, legs: Legs, tensions: Vector, loads: P
 
 
 def leg_limits(cfg: Configuration, forces: Vector) -> tuple[LegLimit, ...]:
-    """Every leg's margin (:func:`..stiffness.strength.leg_limit`) under ``forces`` [N] at its commanded length."""
+    """Every leg's margin (:func:`..loads.strength.leg_limit`) under ``forces`` [N] at its commanded length."""
     out = []
     curves = buckling_curves(cfg.mechanism)
     for limb, lk, force, curve in zip(cfg.mechanism.limbs, cfg.limbs, forces, curves, strict=True):
@@ -346,7 +346,7 @@ def leg_limits(cfg: Configuration, forces: Vector) -> tuple[LegLimit, ...]:
 
 
 def buckling_curves(mech: Mechanism) -> list[BucklingCurve | None]:
-    """Every limb's P_cr(L) over its stroke (its home length for a limb of fixed length), :mod:`..stiffness.buckling_curve`."""
+    """Every limb's P_cr(L) over its stroke (its home length for a limb of fixed length), :mod:`..loads.buckling_curve`."""
     out = []
     for limb in mech.limbs:
         stroke = mech.stroke(limb.name)

@@ -2,7 +2,7 @@
 
 xacro resolves ``$(find pkg)`` through ``ament_index_python``, which only a ROS 2
 installation has. :func:`expand_xacro` swaps in parastiff's own package search
-(:class:`~parastiff.package_paths.PackageResolver`: the folders given, then
+(:class:`~parastiff.model.package_paths.PackageResolver`: the folders given, then
 ``ROS_PACKAGE_PATH``, then the folders above the file) for the duration of the
 call and puts xacro's back afterwards, also on an error. xacro keeps its state in
 module globals, so calls are serialised by a lock; another thread calling xacro
@@ -24,7 +24,7 @@ from typing import Any
 import xacro
 from xacro import substitution_args  # type: ignore[attr-defined]  # xacro ships no type information
 
-from .errors import ModelFormatError
+from ..errors import ModelFormatError
 from .package_paths import PackageResolver, PathLike, find_package, resolve_package_uri
 
 __all__ = ["expand_xacro", "expand_xacro_document", "find_package", "resolve_package_uri"]

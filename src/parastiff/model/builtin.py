@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from .errors import ModelFormatError, UnknownModelError
+from ..errors import ModelFormatError, UnknownModelError
 
 DEFAULT_MODEL = "paper_6sps"
 
@@ -28,10 +28,11 @@ def data_root() -> Path:
     A wheel ships them as ``parastiff/_data``; an editable install or a source
     checkout finds them at the repository root beside ``src/``.
     """
-    packaged = Path(__file__).resolve().parent / "_data"
+    package = Path(__file__).resolve().parents[1]  # parastiff/
+    packaged = package / "_data"
     if (packaged / "models").is_dir():
         return packaged
-    checkout = Path(__file__).resolve().parents[2]
+    checkout = package.parents[1]
     if (checkout / "models").is_dir() and (checkout / "xacro").is_dir():
         return checkout
     raise UnknownModelError("the built-in models are missing from this installation (no parastiff/_data and no source checkout)")

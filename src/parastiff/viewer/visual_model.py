@@ -29,14 +29,14 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import VisualGeometryWarning
-from ..package_paths import PackageResolver
+from ..model.package_paths import PackageResolver
 from .visual_parts import STAND_IN, UNIT_CONE, UNIT_CYLINDER, Z_TO_Y, Matrix, Shape, VisualPart
 from .visual_primitives import StandIn, stand_in_placements, stand_ins
 from .visual_reader import VisualGeometry, read_visual_geometry
 
 if TYPE_CHECKING:
-    from .configuration import Configuration
-    from .mechanism import Mechanism
+    from ..kinematics.configuration import Configuration
+    from ..kinematics.mechanism import Mechanism
 
 __all__ = ["STAND_IN", "UNIT_CONE", "UNIT_CYLINDER", "Shape", "VisualModel", "VisualPart"]
 

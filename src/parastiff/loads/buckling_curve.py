@@ -26,7 +26,7 @@ from numpy.polynomial import chebyshev
 from numpy.typing import NDArray
 
 from ..errors import InvalidInputError
-from .legs import LegModel
+from ..stiffness.legs import LegModel
 from .strength import buckling_load, column
 
 DEGREE = 16

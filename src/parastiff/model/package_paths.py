@@ -23,7 +23,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
-from .errors import ModelFormatError
+from ..errors import ModelFormatError
 
 __all__ = ["PACKAGE_PATH_VARIABLE", "PackageResolver", "find_package", "resolve_package_uri"]
 

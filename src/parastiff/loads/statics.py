@@ -37,12 +37,11 @@ from ..errors import EquilibriumError
 from ..payload import Payload, gravity_vector
 from ..readonly import read_only
 from ..stiffness.legs import stiffness_factors
-from .refine import closure_residuals
 
 if TYPE_CHECKING:
-    from .configuration import Configuration
-    from .limb import Limb
-    from .mechanism import Mechanism
+    from ..kinematics.configuration import Configuration
+    from ..kinematics.limb import Limb
+    from ..kinematics.mechanism import Mechanism
 
 Vector = NDArray[np.float64]
 Matrix = NDArray[np.float64]
@@ -119,11 +118,7 @@ def solve_gravity_statics(cfg: Configuration, gravity: ArrayLike | None = None, 
     data = model.createData()
     q = np.array(cfg.q)
     generalized = pin.computeGeneralizedGravity(model, data, q)
-    cds = pin.StdVec_RigidConstraintData()
-    for cm in mech.constraint_models:
-        cds.append(cm.createData())
-    _, closures = closure_residuals(model, data, mech.constraint_models, cds, q, jacobian=True)
-    assert closures is not None
+    closures = mech.closure_jacobian(q, model, data)
     pin.computeJointJacobians(model, data, q)
     actuated = [limb.actuated_joint_id for limb in mech.limbs]
     columns = [model.joints[j].idx_v for j in actuated if j is not None]

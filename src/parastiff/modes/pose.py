@@ -1,9 +1,9 @@
 """Natural frequencies and mode shapes of a configuration: M_x from Pinocchio, K from the stiffness layer.
 
-K phi = omega^2 M_x phi (:mod:`parastiff.stiffness.modal`) with M_x the platform's
+K phi = omega^2 M_x phi (:mod:`parastiff.modes.modal`) with M_x the platform's
 mass matrix on its legs (:mod:`.mass_matrix`) and K the paper's stiffness about the
 platform reference point; under gravity (a static preload) K is the symmetric part
-of the tangent stiffness K_T at the loaded equilibrium (:mod:`.loads`): the modes
+of the tangent stiffness K_T at the loaded equilibrium (:mod:`..loads.pose`): the modes
 are small oscillations about that equilibrium, and K_T's skew part (the moment of a
 load fixed in direction) does no work on a closed cycle of the conservative part
 and is left out. A payload always adds its mass; it weighs (changes K_T) only with gravity.
@@ -18,12 +18,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import renamed_names
-from ..stiffness.modal import ModalResult, modal_result
 from .mass_matrix import MassMatrix, mass_matrix
+from .modal import ModalResult, modal_result
 
 if TYPE_CHECKING:
+    from ..kinematics.configuration import Configuration
     from ..payload import Payload
-    from .configuration import Configuration
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,7 @@
 """The loaded batch: the loaded tangent stiffness, leg forces and buckling margins of N poses in one call.
 
-The batched twin of :func:`~parastiff.kinematics.loads.analyze_loaded`'s first-order
-quantities, at the commanded poses (numba kernel, :mod:`._loaded_kernel`):
+The batched twin of :func:`~parastiff.loads.pose.analyze_loaded`'s first-order
+quantities, at the commanded poses (numba kernel, :mod:`..batch.kernels.compiled_loaded`):
 
 - the static load in closed form for two-force legs with their links' masses: a leg
   whose links' centres of mass lie on its axis (the bodies below the actuator at fixed
@@ -13,10 +13,10 @@ quantities, at the commanded poses (numba kernel, :mod:`._loaded_kernel`):
   The platform then balances its own weight (payload included) and those forces through
   the line wrenches: sum_i t_i $_i = W + W_g, solved as t_i = k_i $_i . K_e^-1 (W + W_g)
   (rigid statics for six legs, the elastic split for more);
-- K_T = K_e + K_g(t) - G at the commanded pose (:mod:`..stiffness.tangent`): gravity's
+- K_T = K_e + K_g(t) - G at the commanded pose (:mod:`..loads.tangent`): gravity's
   point loads fixed in direction at points fixed in the platform, as the single-pose path;
 - each leg's safety factor from its buckling curve over the stroke
-  (:mod:`..stiffness.buckling_curve`) and its yield force (:mod:`..stiffness.strength`).
+  (:mod:`..loads.buckling_curve`) and its yield force (:mod:`..loads.strength`).
 
 It agrees with ``analyze_loaded(...)``'s ``forces_total``, ``tangent_stiffness_commanded``
 and ``limits`` (tests/test_batch_loaded.py).
@@ -31,21 +31,21 @@ from types import ModuleType
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..batch.analyze import _solved, as_poses, require_finite
+from ..batch.closure import solve_free_coordinates
+from ..batch.geometry import BatchGeometry
+from ..batch.inputs import positive_int, real_vector
+from ..batch.kernels import numba_backend
+from ..batch.kernels.status import OK, UNREACHABLE, UNSTABLE
 from ..errors import OptionalDependencyError
 from ..readonly import read_only_view
-from . import kernel_numba
-from .analyze import _solved, as_poses, require_finite
-from .closure import solve_free_coordinates
-from .geometry import BatchGeometry
-from .inputs import positive_int, real_vector
-from .status import OK, UNREACHABLE, UNSTABLE
 
 Array = NDArray[np.float64]
 
 
 @dataclass(frozen=True, eq=False)
 class LoadedGeometry:
-    """What the loaded batch needs beyond :class:`.BatchGeometry` (SI, read-only).
+    """What the loaded batch needs beyond :class:`..batch.BatchGeometry` (SI, read-only).
 
     Attributes:
         geometry: the limbs' anchors, elastic factors and length limits.
@@ -169,8 +169,8 @@ def evaluate_loaded(
 ) -> LoadedBatchResult:
     """K_T, leg forces and safety factors of N poses under ``wrench`` and gravity (module docstring).
 
-    ``loaded`` comes from :func:`~parastiff.kinematics.loaded_batch.loaded_geometry`;
-    :func:`~parastiff.kinematics.loaded_batch.analyze_many_loaded` takes a mechanism.
+    ``loaded`` comes from :func:`~parastiff.loads.batch.loaded_geometry`;
+    :func:`~parastiff.loads.batch.analyze_many_loaded` takes a mechanism.
     ``stiffness=False`` leaves K_T out of the result (``tangent_stiffness`` None; 288 bytes a
     pose less to write); the stability test runs either way.
 
@@ -179,7 +179,7 @@ def evaluate_loaded(
         InvalidInputError: bad poses (NaN or infinity named by row), wrench or options.
 
     """
-    if not kernel_numba.available():
+    if not numba_backend.available():
         raise OptionalDependencyError("the loaded batch needs numba: pip install parastiff[fast]")
     geometry = loaded.geometry
     w = real_vector(wrench, 6, "wrench")
@@ -193,7 +193,7 @@ def evaluate_loaded(
     factors = np.empty((n, n_limb))
     deflection = np.empty((n, 6))
     completed = np.empty((n, 6)) if solved else array
-    from . import _loaded_kernel as kernel
+    from ..batch.kernels import compiled_loaded as kernel
 
     legs = _leg_constants(loaded, kernel)
     cheb = np.ascontiguousarray(np.nan_to_num(loaded.buckling))
@@ -215,7 +215,7 @@ def evaluate_loaded(
             completed[start:stop] = chunk
         if not chunk.flags.writeable:
             chunk = chunk.copy()
-        with kernel_numba.launch_guard():  # a layer that is not thread-safe takes one parallel launch at a time
+        with numba_backend.launch_guard():  # a layer that is not thread-safe takes one parallel launch at a time
             kernel.evaluate(
                 chunk,
                 legs,

@@ -20,7 +20,7 @@ $_i = (s_i; w_i):
 5. each leg's P_cr = f(L) / L^2 (Chebyshev series of f over its stroke, NaN: unknown),
    F_y, and the safety factor min(P_cr / -t (t < 0), F_y / |t|).
 
-Layout: that of :mod:`._compiled_kernels` (sub-blocks of ``SUB`` poses held
+Layout: that of :mod:`.compiled` (sub-blocks of ``SUB`` poses held
 struct-of-arrays, the pose loading, K' accumulation and Cholesky shared with it), with
 the segments below added; every stage is a loop over the SUB poses with a branch-free
 body, vectorised across poses. Per leg, the first pass (1-2) keeps s, r, L, 1/L and k
@@ -33,7 +33,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ._compiled_kernels import (
+from .compiled import (
     BLOCK,
     FAST_MATH,
     FLOAT_MAX,
@@ -52,7 +52,7 @@ from ._compiled_kernels import (
     _load_poses,
     _lower,
 )
-from .kernel_numba import select_threading_layer
+from .numba_backend import select_threading_layer
 from .status import NONFINITE, OK, SINGULAR, UNREACHABLE, UNSTABLE
 
 THREADING_LAYER = select_threading_layer()

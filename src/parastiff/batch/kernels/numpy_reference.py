@@ -18,8 +18,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .flexure import bending_torsion_stiffness
-from .geometry import BatchGeometry
+from ..flexure import bending_torsion_stiffness
+from ..geometry import BatchGeometry
 from .rotations import rpy_matrices
 from .status import OK, SINGULAR, UNREACHABLE
 

@@ -1,8 +1,8 @@
-"""The loaded batch from a mechanism: its masses from the URDF's inertials (Pinocchio), then :mod:`..batch.loaded`.
+"""The loaded batch from a mechanism: its masses from the URDF's inertials (Pinocchio), then :mod:`..loads.batch_arrays`.
 
-:func:`analyze_many_loaded` is the batched twin of :func:`.loads.analyze_loaded`'s first-order
+:func:`analyze_many_loaded` is the batched twin of :func:`.pose.analyze_loaded`'s first-order
 quantities (the leg forces of the linear statics, K_T at the commanded pose, the legs'
-margins); :mod:`..batch.loaded` says how each pose is evaluated and how the leg masses enter.
+margins); :mod:`..loads.batch_arrays` says how each pose is evaluated and how the leg masses enter.
 """
 
 from __future__ import annotations
@@ -15,17 +15,17 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..batch.geometry import BatchGeometry
-from ..batch.loaded import LoadedBatchResult, LoadedGeometry, evaluate_loaded
 from ..errors import InvalidInputError, renamed_argument_default
 from ..payload import Payload, gravity_vector
 from ..readonly import read_only
-from ..stiffness.buckling_curve import padded_coefficients
-from ..stiffness.strength import yield_force
-from .loads import buckling_curves
+from .batch_arrays import LoadedBatchResult, LoadedGeometry, evaluate_loaded
+from .buckling_curve import padded_coefficients
+from .pose import buckling_curves
 from .statics import loaded_model
+from .strength import yield_force
 
 if TYPE_CHECKING:
-    from .mechanism import Mechanism
+    from ..kinematics.mechanism import Mechanism
 
 Array = NDArray[np.float64]
 
@@ -124,7 +124,7 @@ def analyze_many_loaded(
     solve: Sequence[str] | None = None,
     chunk_size: int = 1 << 20,
 ) -> LoadedBatchResult:
-    """K_T, leg forces (gravity + wrench) and safety factors of N poses (:mod:`..batch.loaded`).
+    """K_T, leg forces (gravity + wrench) and safety factors of N poses (:mod:`..loads.batch_arrays`).
 
     Args:
         mech: a :class:`~parastiff.Mechanism`, or its :func:`loaded_geometry` (gravity and payload then ignored).

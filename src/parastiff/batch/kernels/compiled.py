@@ -1,4 +1,4 @@
-"""Numba-compiled kernels behind :mod:`parastiff.batch.kernel_numba` (imported only when numba is installed).
+"""Numba-compiled kernels behind :mod:`parastiff.batch.kernels.numba_backend` (imported only when numba is installed).
 
 Layout: the poses of a call are processed in sub-blocks of ``SUB`` poses held
 struct-of-arrays in one scratch vector ``s``: segment ``j`` of it, ``s[j * SUB :
@@ -28,11 +28,11 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .kernel_numba import select_threading_layer
+from .numba_backend import select_threading_layer
 from .status import NONFINITE, OK, SINGULAR, UNDECIDED, UNREACHABLE
 
 THREADING_LAYER = select_threading_layer()
-"""The layer asked of numba before any kernel here compiles: "tbb", else "forksafe" (see :mod:`.kernel_numba`)."""
+"""The layer asked of numba before any kernel here compiles: "tbb", else "forksafe" (see :mod:`.numba_backend`)."""
 
 BLOCK = 2048
 """Poses per task of the parallel loop (a multiple of SUB)."""
@@ -543,7 +543,7 @@ def _body(
     start,
     stop,
 ):
-    """Evaluate poses start..stop-1 into the output arrays (see kernel_numba's docstring)."""
+    """Evaluate poses start..stop-1 into the output arrays (see numba_backend's docstring)."""
     n_limb = base.shape[0]
     s = np.empty(N_SEG * SUB)
     ln = np.empty(7 * (n_limb if want_f else 1) * SUB)  # $' and k per limb (only the current limb's without forces)

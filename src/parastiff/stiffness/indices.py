@@ -25,8 +25,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import InvalidInputError
-from .stiffness.assembly import scaled_condition_number
+from ..errors import InvalidInputError
+from .assembly import scaled_condition_number
 
 Array = NDArray[np.floating[Any]]
 

@@ -30,7 +30,7 @@ from ..stiffness.legs import LegModel, Segment
 from .visual_parts import STAND_IN, UNIT_CYLINDER, Shape, VisualPart
 
 if TYPE_CHECKING:
-    from .mechanism import Mechanism
+    from ..kinematics.mechanism import Mechanism
 
 Matrix = NDArray[np.float64]
 

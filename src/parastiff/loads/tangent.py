@@ -37,6 +37,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..spatial import skew
+from ..stiffness.reference_point import load_stiffness as load_stiffness  # G moves a reference point too; defined there
 
 Matrix = NDArray[np.float64]
 Vector = NDArray[np.float64]
@@ -64,13 +65,6 @@ def geometric_stiffness(base_points: Matrix, platform_points: Matrix, reference_
         k[3:, :3] += t * b @ project / length
         k[3:, 3:] += t * (skew(s) @ b - b @ project @ b / length)
     return k
-
-
-def load_stiffness(force: Vector, lever: Vector) -> Matrix:
-    """G = [[0, 0], [0, [F]x [r]x]]: how a force F [N] at r = c - P [m] fixed in the platform changes its moment about P."""
-    g = np.zeros((6, 6))
-    g[3:, 3:] = skew(force) @ skew(lever)
-    return g
 
 
 def symmetric_part(k: Matrix) -> Matrix:

@@ -1,6 +1,6 @@
 """The compiled kernel: closure, K, Cholesky solve and VWI per pose, fused (numba).
 
-Same formulas as :mod:`parastiff.batch.kernel_numpy`, evaluated on sub-blocks of
+Same formulas as :mod:`parastiff.batch.kernels.numpy_reference`, evaluated on sub-blocks of
 poses held struct-of-arrays in a small scratch vector (vectorised across poses),
 so N poses cost one pass over the N x 6 input and the outputs. Per pose:
 
@@ -15,7 +15,7 @@ so N poses cost one pass over the N x 6 input and the outputs. Per pose:
    marked UNDECIDED for an exact check by the caller.
 4. D' = K'^-1 W' by two triangular solves (W' = S W), D = S D', VWI = 1/(W'.D').
 
-The kernels live in ``_compiled_kernels`` (compiled on first use, cached on disk);
+The kernels live in ``compiled`` (compiled on first use, cached on disk);
 a serial twin serves callers
 that parallelise themselves (Dask worker threads).
 
@@ -41,7 +41,7 @@ from typing import Any
 
 import numpy as np
 
-from .results import empty_outputs
+from ..results import empty_outputs
 
 TBB_MIN_INTERFACE = 12060
 """TBB_runtime_interface_version numba's tbb layer needs (TBB 2021 update 6)."""
@@ -147,7 +147,7 @@ def evaluate_numba(
     these N poses (e.g. slices of larger ones), written in place and returned;
     allocated here when None.
     """
-    from . import _compiled_kernels as compiled
+    from . import compiled
 
     n_pose, n_limb = poses.shape[0], geometry.n_limbs
     inv_l = 1.0 / geometry.characteristic_length
@@ -162,8 +162,8 @@ def evaluate_numba(
         poses = poses.copy()
     kernel: Any = compiled.parallel if parallel else compiled.serial
     extra: tuple[np.ndarray, ...] = ()
-    if geometry.flexure is not None:  # legs that carry moments: the kernel of _compiled_flexure
-        from . import _compiled_flexure as flexure
+    if geometry.flexure is not None:  # legs that carry moments: the kernel of compiled_flexure
+        from . import compiled_flexure as flexure
 
         kernel = flexure.parallel if parallel else flexure.serial
         extra = (np.ascontiguousarray(geometry.flexure.table),)

@@ -15,11 +15,11 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
-from .statics import loaded_model
+from ..loads.statics import loaded_model
 
 if TYPE_CHECKING:
+    from ..kinematics.configuration import Configuration
     from ..payload import Payload
-    from .configuration import Configuration
 
 Vector = NDArray[np.float64]
 

@@ -1,6 +1,6 @@
 """Numba-compiled kernel for mechanisms whose legs carry moments (flexure joints), imported only when numba is installed.
 
-The layout and stages of :mod:`._compiled_kernels` (sub-blocks of ``SUB`` poses held
+The layout and stages of :mod:`.compiled` (sub-blocks of ``SUB`` poses held
 struct-of-arrays, the same pose loading, Cholesky solve, bound and outputs); only
 stage 3 differs. Per limb and pose, on top of the axial term k_a $'_i $'_i^T, the leg's
 bending and torsion stiffness (:mod:`.flexure`) enters K' as rank-one terms in a
@@ -23,7 +23,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ._compiled_kernels import (
+from .compiled import (
     BLOCK,
     FAST_MATH,
     K_,

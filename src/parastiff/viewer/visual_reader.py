@@ -2,11 +2,11 @@
 
 ``pin.buildGeomFromUrdfString`` fails as a whole on a single mesh it cannot find
 or load. So, before it runs, every visual ``<mesh filename>`` is resolved with a
-:class:`~parastiff.package_paths.PackageResolver` and rewritten as the absolute
+:class:`~parastiff.model.package_paths.PackageResolver` and rewritten as the absolute
 path of its file, and the ``<visual>`` elements whose mesh does not resolve are
 left out; a mesh that exists but cannot be loaded (named in Pinocchio's error) is
 left out too and the reading tried again. What the C++ reader prints meanwhile is
-captured (:mod:`parastiff.native_output`), never shown.
+captured (:mod:`parastiff.model.native_output`), never shown.
 """
 
 from __future__ import annotations
@@ -20,9 +20,9 @@ from typing import Any
 import pinocchio as pin
 
 from ..errors import ModelFormatError
-from ..modelfile import parse_urdf_xml
-from ..native_output import captured_native_output, native_error_summary
-from ..package_paths import PackageResolver
+from ..model import parse_urdf_xml
+from ..model.native_output import captured_native_output, native_error_summary
+from ..model.package_paths import PackageResolver
 
 __all__ = ["VisualGeometry", "read_visual_geometry", "resolve_meshes"]
 

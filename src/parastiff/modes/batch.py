@@ -26,7 +26,7 @@ built-in model but the hanging one); K unloaded (a payload adds its mass).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -34,19 +34,19 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..batch.analyze import analyze_many
-from ..batch.rotations import rpy_matrices
-from ..batch.status import OK, SINGULAR
+from ..batch.kernels.rotations import rpy_matrices
+from ..batch.kernels.status import OK, SINGULAR
+from ..conventions import TWO_FORCE_TYPES
 from ..errors import InvalidInputError, renamed_names
 from ..readonly import freeze, read_only
 from ..spatial import cross
-from ..stiffness.modal import frequencies_hz, generalized_modes
-from .inverse_geometry import TwoAxisSolver
-from .limb_batch import TWO_FORCE_TYPES
 from .mass_matrix import INERTIA_TOLERANCE
+from .modal import frequencies_hz, generalized_modes
 
 if TYPE_CHECKING:
+    from ..kinematics.inverse_geometry import TwoAxisSolver
+    from ..kinematics.mechanism import Mechanism
     from ..payload import Payload
-    from .mechanism import Mechanism
 
 Array = NDArray[np.float64]
 
@@ -170,7 +170,7 @@ class FrequencyBatchResult:
 
     Attributes:
         poses: the N x 6 poses, solved coordinates filled in [m, rad].
-        status: N codes of :mod:`parastiff.batch.status` (0 ok, 1 unreachable, 2 singular K).
+        status: N codes of :mod:`parastiff.batch.kernels.status` (0 ok, 1 unreachable, 2 singular K).
         frequencies: N x 6 [Hz], ascending; NaN where status is not ok.
         mass_matrices: M_x, N x 6 x 6 (base axes, about the platform reference point); NaN where unreachable.
 
@@ -259,8 +259,8 @@ def batch_mass_matrices(mech: Mechanism, inertia: BatchInertia, poses: Array, pa
 
 def _tile(solver: TwoAxisSolver, times: int) -> TwoAxisSolver:
     """The solver's per-limb rows repeated for ``times`` poses (pose-major)."""
-    return TwoAxisSolver(
-        **{f.name: np.tile(getattr(solver, f.name), (times,) + (1,) * (getattr(solver, f.name).ndim - 1)) for f in fields(solver)}
+    return replace(
+        solver, **{f.name: np.tile(getattr(solver, f.name), (times,) + (1,) * (getattr(solver, f.name).ndim - 1)) for f in fields(solver)}
     )
 
 

@@ -1,6 +1,6 @@
 """Buckling and strength of a leg under its axial force: the Euler load, the yield force and a safety factor.
 
-A leg of components (:mod:`.legs`) in compression buckles at the critical load of
+A leg of components (:mod:`..stiffness.legs`) in compression buckles at the critical load of
 its column (:func:`.buckling.critical_load`): its segments in order, base end
 first, each of bending stiffness E I, the base and platform joints' bending
 stiffness as end springs (an ideal U or S joint: pinned, 0). A single uniform
@@ -27,8 +27,8 @@ import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
+from ..stiffness.legs import LegModel, Segment, Spring
 from .buckling import critical_load, euler_load
-from .legs import LegModel, Segment, Spring
 
 if TYPE_CHECKING:
     from .buckling_curve import BucklingCurve

@@ -1,0 +1,1 @@
+"""Loads on the platform: gravity and payload statics, the tangent stiffness, equilibrium, buckling, strength."""
