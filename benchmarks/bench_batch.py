@@ -36,7 +36,7 @@ import tracemalloc
 import numpy as np
 
 import parastiff
-from parastiff.batch import BatchGeometry, analyze_many
+from parastiff.batch import analyze_many
 from parastiff.batch.kernels.numba_backend import threading_layer
 from parastiff.workspace import WorkspaceGrid, vwi_map
 from parastiff.workspace.sweep import SWEEP_CHUNK, sweep_designs
@@ -95,7 +95,7 @@ def main():
     parser.add_argument("--full-sweep", action="store_true", help="also run a 10^8-pose sweep and report its peak memory")
     args = parser.parse_args()
     mech = parastiff.load("paper_6sps")
-    geometry = BatchGeometry.from_mechanism(mech)
+    geometry = mech.batch_geometry
     w = [0.0, 0.0, -1.0, 0.0, 0.0, 0.0]
     load = " ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"cores: {os.cpu_count()}, numba threads: {__import__('numba').get_num_threads()}, cpu MHz: {cpu_mhz():.0f}, load average {load}")

@@ -227,3 +227,14 @@ def test_a_module_the_document_does_not_name_is_reported(tmp_path, monkeypatch):
     (fake / "stiffness" / "unheard_of.py").write_text("")
     monkeypatch.setattr(sys.modules[__name__], "PACKAGE", fake)
     assert unnamed_modules() == ["stiffness/unheard_of.py (layer stiffness)"]
+
+
+def test_the_batched_paths_read_the_record_not_the_mechanism():
+    # batch/ takes the plain-array record (BatchGeometry); not even a type annotation names the kinematics.
+    found = []
+    for path in sorted((PACKAGE / "batch").rglob("*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom) and "kinematics" in (node.module or ""):
+                found.append(f"{path.relative_to(ROOT)}:{node.lineno}")
+    assert found == []

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.batch import BatchGeometry, analyze_many
+from parastiff.batch import analyze_many
 from parastiff.batch.kernels import status
 from parastiff.conventions import POSE_COORDINATES
 from parastiff.errors import InvalidInputError, UnreachablePoseError
@@ -111,7 +111,7 @@ def test_singular_pose_is_masked(paper_mech, backend):
         require_module("numba", NUMBA_HINT)
     # With the strokes opened, a pure yaw of 90 deg is the classic singularity of
     # this Gough-Stewart layout: its scaled condition number is ~1.6e17.
-    g = BatchGeometry.from_mechanism(paper_mech)
+    g = paper_mech.batch_geometry
     wide = dataclasses.replace(g, min_length=np.zeros(6), max_length=np.full(6, 10.0))
     poses = np.array([[0, 0, 0.43, 0, 0, np.pi / 2], [0, 0, 0.43, 0, 0, 0.3]])
     res = analyze_many(wide, poses, [0, 0, -1, 0, 0, 0], backend=backend)
@@ -210,7 +210,7 @@ def test_numba_kernel_odd_limb_count_large_angles_and_partial_blocks(paper_mech)
     from parastiff.batch.kernels.numba_backend import evaluate_numba
     from parastiff.batch.kernels.numpy_reference import evaluate_numpy
 
-    g = BatchGeometry.from_mechanism(paper_mech)
+    g = paper_mech.batch_geometry
     turn = np.array([[0.8, -0.6, 0.0], [0.6, 0.8, 0.0], [0.0, 0.0, 1.0]])
     seven = dataclasses.replace(
         g,

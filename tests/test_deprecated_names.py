@@ -109,3 +109,22 @@ def test_an_old_top_level_module_is_an_attribute_of_the_package_with_a_warning()
     sys.modules.pop("parastiff.indices", None)  # imported by another test in this process, it would not warn again
     with pytest.warns(DeprecationWarning, match=r"parastiff\.indices is now parastiff\.stiffness\.indices"):
         assert parastiff.indices is parastiff.stiffness.indices
+
+
+def test_batch_geometry_from_mechanism_is_the_mechanism_record_with_a_warning(paper_mech):
+    from parastiff.batch import BatchGeometry
+
+    with pytest.warns(DeprecationWarning, match=r"BatchGeometry.from_mechanism\(mech\) is now mech.batch_geometry"):
+        assert BatchGeometry.from_mechanism(paper_mech) is paper_mech.batch_geometry
+
+
+def test_load_mechanism_is_load_with_a_warning(tmp_path):
+    import parastiff
+    from parastiff.model.builtin import resolve_model
+
+    urdf = resolve_model("paper_6sps")
+    with pytest.warns(DeprecationWarning, match=r"parastiff.load_mechanism is now parastiff.load"):
+        old = parastiff.load_mechanism(urdf, name="paper")
+    new = parastiff.load(urdf, name="paper")
+    assert old.name == new.name == "paper"
+    np.testing.assert_array_equal(old.home().stiffness_matrix, new.home().stiffness_matrix)

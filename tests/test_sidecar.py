@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff import load_mechanism
+from parastiff import load
 from parastiff.model.builtin import models_dir
 
 
@@ -38,7 +38,7 @@ def test_sidecar_gives_the_same_stiffness(tmp_path, paper_mech):
     urdf = tmp_path / "someone_elses.urdf"
     urdf.write_text(plain)
     (tmp_path / "someone_elses.parastiff.toml").write_text(_sidecar_for(text))
-    mech = load_mechanism(urdf)  # the sidecar beside the URDF is found by name
+    mech = load(urdf)  # the sidecar beside the URDF is found by name
     pose = [0.01, -0.02, 0.44, 0.1, -0.05, 0.2]
     k_sidecar = mech.at(pose).stiffness_matrix
     k_builtin = paper_mech.at(pose).stiffness_matrix
@@ -53,10 +53,10 @@ def test_sidecar_errors_name_the_key(tmp_path):
     side = tmp_path / "m.toml"
     side.write_text('[platform]\nlink = "platform"\n[[limb]]\nname = "leg1"\nclosure = "c"\nyoung = 2e11\n')
     with pytest.raises(parastiff.ModelFormatError, match=r'\[\[limb\]\] name = "leg1": give exactly one of \'diameter\''):
-        load_mechanism(urdf, sidecar=side)
+        load(urdf, sidecar=side)
     side.write_text("[platform\n")
     with pytest.raises(parastiff.ModelFormatError, match="malformed TOML"):
-        load_mechanism(urdf, sidecar=side)
+        load(urdf, sidecar=side)
 
 
 def test_extension_and_sidecar_together_is_an_error(tmp_path):

@@ -55,7 +55,7 @@ from .errors import (
 from .model.builtin import DEFAULT_MODEL, builtin_names, resolve_model
 
 if TYPE_CHECKING:
-    from .importing import load_mechanism, load_mechanism_from_string
+    from .importing import load_mechanism_from_string
     from .kinematics import Configuration, Limb, LimbKinematics, Mechanism
     from .payload import Payload
     from .spatial import Pose
@@ -68,7 +68,6 @@ _LAZY = {
     "Limb": ".kinematics",
     "LimbKinematics": ".kinematics",
     "Mechanism": ".kinematics",
-    "load_mechanism": ".importing",
     "load_mechanism_from_string": ".importing",
     "Pose": ".spatial",
     "Payload": ".payload",
@@ -163,15 +162,22 @@ if not any(isinstance(finder, _MovedModuleFinder) for finder in sys.meta_path):
     sys.meta_path.insert(0, _MovedModuleFinder())  # before the path finder: a stale folder of an old install must not win
 
 
-def load(model: str | Path = DEFAULT_MODEL, sidecar: str | Path | None = None, package_dirs: Iterable[str | Path] = ()) -> Mechanism:
-    """Load a mechanism from a built-in model name or a URDF (or xacro) path.
+def load(
+    model: str | Path = DEFAULT_MODEL,
+    sidecar: str | Path | None = None,
+    package_dirs: Iterable[str | Path] = (),
+    name: str | None = None,
+) -> Mechanism:
+    """Load a mechanism from a built-in model name or a robot description (URDF, xacro, SDF, MJCF).
 
     Args:
-        model: a built-in name (see :func:`builtin_names`) or a URDF / xacro file.
+        model: a built-in name (see :func:`builtin_names`) or a description file.
         sidecar: a TOML file with the extension's content for a URDF without
-            ``<loop_closure>``/``<limb>``/``<platform>`` elements.
+            ``<loop_closure>``/``<limb>``/``<platform>`` elements (by default
+            ``<stem>.parastiff.toml`` beside the file, when it exists).
         package_dirs: folders holding the packages that ``$(find pkg)`` and
             ``package://pkg/...`` name.
+        name: the mechanism's name (default: the built-in name, or the file's stem).
 
     """
     from .importing import load_mechanism
@@ -183,9 +189,19 @@ def load(model: str | Path = DEFAULT_MODEL, sidecar: str | Path | None = None, p
     dirs = tuple(package_dirs) if isinstance(package_dirs, Iterable) and not isinstance(package_dirs, str | os.PathLike) else None
     if dirs is None or not all(isinstance(d, str | os.PathLike) for d in dirs):
         raise InvalidInputError(f"package_dirs must be a list of folder paths, got {package_dirs!r:.80}")
+    if name is not None and not isinstance(name, str):
+        raise InvalidInputError(f"name must be a string or None, got {name!r:.80}")
     path = resolve_model(model)
-    name = str(model) if str(model) in builtin_names() else path.stem
+    if name is None:
+        name = str(model) if str(model) in builtin_names() else path.stem
     return load_mechanism(path, sidecar=sidecar, name=name, package_dirs=dirs)
+
+
+def _load_mechanism(
+    path: str | Path, sidecar: str | Path | None = None, name: str | None = None, package_dirs: Iterable[str | Path] = ()
+) -> Mechanism:
+    """The previous release's file loader: :func:`load` with the same arguments."""
+    return load(path, sidecar=sidecar, package_dirs=package_dirs, name=name)
 
 
 if not TYPE_CHECKING:  # type checkers read the imports above; a module __getattr__ would make every name Any to them
@@ -194,6 +210,9 @@ if not TYPE_CHECKING:  # type checkers read the imports above; a module __getatt
         """Import a lazily exported name (or a submodule) on first access and cache it in the module."""
         if name in _LAZY:
             value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+        elif name == "load_mechanism":  # the old name of load, for one release (not cached: it warns every time)
+            warn_renamed("parastiff.load_mechanism", "parastiff.load")
+            return _load_mechanism
         elif name in _SUBMODULES:
             value = importlib.import_module(f".{name}", __name__)
         elif f"{__name__}.{name}" in MOVED_MODULES:  # an old module path: the finder above warns
@@ -243,7 +262,6 @@ __all__ = [
     "__version__",
     "builtin_names",
     "load",
-    "load_mechanism",
     "load_mechanism_from_string",
     "ModelRepairWarning",
 ]

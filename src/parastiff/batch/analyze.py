@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -20,10 +20,16 @@ from .kernels.status import NONFINITE, OK, UNDECIDED, UNREACHABLE
 from .memory import require_memory, required_bytes
 from .results import StiffnessBatchResult, empty_outputs
 
-if TYPE_CHECKING:
-    from ..kinematics.mechanism import Mechanism
-
 Array = NDArray[np.float64]
+
+
+class HoldsRecord(Protocol):
+    """Anything that hands over its plain-array record: a loaded ``Mechanism``."""
+
+    @property
+    def batch_geometry(self) -> BatchGeometry: ...
+
+
 BACKENDS = ("auto", "numba", "numpy")
 NUMPY_CHUNK = 32768
 """Poses per chunk of the numpy backend (bounds its temporaries to ~100 MB)."""
@@ -130,7 +136,7 @@ def evaluate(
 
 
 def analyze_many(
-    mech: Mechanism | BatchGeometry,
+    mech: HoldsRecord | BatchGeometry,
     poses: ArrayLike,
     wrench: ArrayLike,
     *,
@@ -153,7 +159,7 @@ def analyze_many(
     revolute chains that model them in the URDF is not reported here.
 
     Args:
-        mech: a :class:`~parastiff.Mechanism` or its :class:`BatchGeometry`.
+        mech: a :class:`~parastiff.Mechanism` (its record ``batch_geometry`` is read) or a :class:`BatchGeometry`.
         poses: N x 6 ``[x, y, z, roll, pitch, yaw]`` [m, rad], URDF roll-pitch-yaw;
             read, never written, and not copied when already a C-contiguous float64
             array (the result's ``poses`` is then a read-only view of it).
@@ -186,7 +192,7 @@ def analyze_many(
             anything of size N is allocated.
 
     """
-    geometry = mech if isinstance(mech, BatchGeometry) else BatchGeometry.from_mechanism(mech)
+    geometry = mech if isinstance(mech, BatchGeometry) else mech.batch_geometry
     stiffness, forces, parallel = flag(stiffness, "stiffness"), flag(forces, "forces"), flag(parallel, "parallel")
     chunk_size = positive_int(chunk_size, "chunk_size")
     progress = callback(progress, "progress")

@@ -6,26 +6,26 @@ reference frame [m], its axial compliance C_i(L) = alpha_i + beta_i L (its compo
 in series: L / (E_i A_i) for a uniform rod) and the lengths |A_i B_i| it allows [m]:
 the stroke [min, max] of an actuated (UPS/SPS) limb, or the fixed home length of a
 US/SS limb, and above the length its fixed segments take. ``BatchGeometry`` holds exactly those
-arrays, so it pickles cheaply (for a Dask worker) and needs no Pinocchio.
+arrays, so it pickles cheaply (for a Dask worker) and needs no Pinocchio. It is the
+one plain-array record of a mechanism: the kinematics builds it once
+(:func:`parastiff.kinematics.record.mechanism_record`, ``Mechanism.batch_geometry``) and
+every fast path reads it (``analyze_many``, the loaded and modal batches, design
+sweeps, the inspector's reach); nothing here reads a ``Mechanism``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from itertools import combinations
-from typing import TYPE_CHECKING
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..conventions import LENGTH_TOLERANCE, MAX_CONDITION, POSE_COORDINATES
-from ..readonly import freeze, read_only
-from ..stiffness.legs import stiffness_factors
-from .flexure import FlexureLegs, flexure_legs
+from ..errors import warn_renamed
+from .flexure import FlexureLegs
 from .kernels.rotations import rpy_matrices, rpy_rate_matrices
-
-if TYPE_CHECKING:
-    from ..kinematics.mechanism import Mechanism
 
 Array = NDArray[np.float64]
 
@@ -75,42 +75,11 @@ class BatchGeometry:
     flexure: FlexureLegs | None = field(default=None)
 
     @classmethod
-    def from_mechanism(cls, mech: Mechanism) -> BatchGeometry:
-        """Extract the arrays from a loaded :class:`~parastiff.Mechanism`.
-
-        Raises:
-            InvalidInputError: a limb with flexure joints that the batched path does not
-                take (:mod:`.flexure`: a U joint, a segment without I or J, a rigid screw).
-
-        """
-        n = len(mech.limbs)
-        legs = tuple(limb.leg for limb in mech.limbs)
-        flexure = flexure_legs(legs, [limb.type for limb in mech.limbs], [limb.home_length for limb in mech.limbs], mech.limb_names)
-        lo, hi = np.empty(n), np.empty(n)
-        fixed = np.zeros(n, dtype=bool)
-        for i, limb in enumerate(mech.limbs):
-            stroke = mech.stroke(limb.name)
-            if stroke is None:
-                lo[i] = hi[i] = limb.home_length
-                fixed[i] = True
-            else:
-                lo[i], hi[i] = stroke
-        geometry = cls(
-            name=mech.name,
-            base_points=read_only([limb.base_point for limb in mech.limbs], (n, 3)),
-            platform_points=read_only([limb.platform_point_local for limb in mech.limbs], (n, 3)),
-            factors=read_only([stiffness_factors(leg) for leg in legs], (n, 3)),
-            min_length=read_only(lo),
-            max_length=read_only(hi),
-            fixed_length=freeze(fixed),
-            characteristic_length=float(mech.characteristic_length),
-            home_pose=read_only(mech.home_pose.as_vector()),
-            mobility=int(mech.mobility),
-            segment_floor=read_only(mech.segment_floor),
-            limb_names=mech.limb_names,
-            flexure=flexure,
-        )
-        return replace(geometry, solved_by_default=best_conditioned_coordinates(geometry))
+    def from_mechanism(cls, mech: Any) -> BatchGeometry:
+        """The record a loaded mechanism built (``mech.batch_geometry``); this name is kept for one release."""
+        warn_renamed("BatchGeometry.from_mechanism(mech)", "mech.batch_geometry")
+        geometry: BatchGeometry = mech.batch_geometry
+        return geometry
 
     def stiffnesses(self, lengths: Array) -> Array:
         """k_i = n_i / (a_i + b_i L_i) [N/m] at leg lengths ``lengths`` [m] (any shape ending in n)."""

@@ -90,7 +90,7 @@ class Inspector:
     ellipsoid_factors: tuple[float, float] = field(init=False)
 
     def __post_init__(self) -> None:
-        self.geometry = BatchGeometry.from_mechanism(self.mechanism)
+        self.geometry = self.mechanism.batch_geometry
         self.free = tuple(c for c in POSE_COORDINATES if c not in self.geometry.default_solved)
         home = self.mechanism.home()
         translation, rotation = compliance_ellipsoids(home.stiffness_matrix)

@@ -225,8 +225,9 @@ class ClosedFormStart:
         home_rotation: Array,
         home_position: Array,
         floating: FloatingPlatform | None,
+        points: tuple[Array, Array],
     ) -> ClosedFormStart:
-        """Stack the closed-form data of ``limbs`` (of a model whose platform is at home at q = 0)."""
+        """Stack the closed-form data of ``limbs`` (of a model whose platform is at home at q = 0); ``points`` their A_i and b_i (n x 3 [m])."""
         rows: dict[str, list] = {k: [] for k in ("d", "x1", "x2", "i1", "i2", "ip")}
         for limb in limbs:
             home_dir = (home_rotation @ limb.platform_point_local + home_position - limb.base_point) / limb.home_length
@@ -247,8 +248,7 @@ class ClosedFormStart:
         slides = np.flatnonzero(prismatic_index >= 0)
         axis1, axis2 = np.array(rows["x1"]), np.array(rows["x2"])
         tips = TipSpheres.of(model, limbs)
-        base_points = np.array([limb.base_point for limb in limbs])
-        local_points = np.array([limb.platform_point_local for limb in limbs])
+        base_points, local_points = points
         solver = TwoAxisSolver.of(axis1, axis2, np.array(rows["d"]))
         home_rotation_transpose = np.ascontiguousarray(home_rotation.T)
         single_tip = None

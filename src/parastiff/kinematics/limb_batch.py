@@ -12,7 +12,6 @@ from numpy.typing import NDArray
 
 from ..conventions import TWO_FORCE_TYPES
 from ..readonly import freeze, read_only
-from ..stiffness.legs import stiffness_factors
 from ..stiffness.two_force import TwoForceLimbs
 from .limb import Limb
 
@@ -108,8 +107,10 @@ class RevoluteSpheres:
         return np.arctan2(self.sin_factor, self.cos_factor)
 
 
-def two_force_limbs(limbs: tuple[Limb, ...], batches: tuple[LimbBatch, ...]) -> TwoForceLimbs | None:
-    """Gather the two-force limbs of ``batches`` (None when there is none)."""
+def two_force_limbs(
+    limbs: tuple[Limb, ...], batches: tuple[LimbBatch, ...], columns: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]
+) -> TwoForceLimbs | None:
+    """Gather the two-force limbs of ``batches`` (None when there is none); ``columns`` of every limb (:func:`.record.limb_columns`)."""
     indices = sorted(i for batch in batches if batch.two_force for i in batch.indices)
     if not indices:
         return None
@@ -119,8 +120,8 @@ def two_force_limbs(limbs: tuple[Limb, ...], batches: tuple[LimbBatch, ...]) -> 
         names=tuple(limb.name for limb in members),
         types=tuple(limb.type for limb in members),
         actuated=tuple(limb.actuated for limb in members),
-        base_points=read_only([limb.base_point for limb in members]),
-        factors=read_only([stiffness_factors(limb.leg) for limb in members]),
+        base_points=read_only(columns[0][indices]),
+        factors=read_only(columns[2][indices]),
         legs=tuple(limb.leg for limb in members),
     )
 

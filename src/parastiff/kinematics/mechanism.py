@@ -28,6 +28,7 @@ from .forward import solve_forward
 from .inverse import solve_at_pose
 from .limb import Limb
 from .limb_batch import LimbBatch, RevoluteSpheres, batch_limbs, revolute_spheres, two_force_limbs
+from .record import limb_columns, mechanism_record
 from .refine import closure_residuals
 
 if TYPE_CHECKING:
@@ -99,6 +100,7 @@ class Mechanism:
     segment_floor: Array = field(init=False, repr=False)
     segment_floor_clear: bool = field(init=False, repr=False)
     closed_form: ClosedFormStart = field(init=False, repr=False)
+    limb_columns: tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]] = field(init=False, repr=False)
     constraint_datas: Any = field(init=False, repr=False)
     home_pose: Pose = field(init=False)
     characteristic_length: float = field(init=False)
@@ -113,7 +115,8 @@ class Mechanism:
         home = self.data.oMf[self.platform_frame_id]
         self.home_pose = Pose.from_matrix(home.rotation, home.translation)
         self.limb_batches = batch_limbs(self.model, self.limbs)
-        self.two_force_limbs = two_force_limbs(self.limbs, self.limb_batches)
+        self.limb_columns = limb_columns(self.limbs)
+        self.two_force_limbs = two_force_limbs(self.limbs, self.limb_batches, self.limb_columns)
         self.two_force_rows = _rows(self.two_force_limbs, len(self.limbs))
         self.has_general_limbs = not all(batch.two_force for batch in self.limb_batches)
         self.revolute_spheres = revolute_spheres(self.model, self.limbs)
@@ -125,7 +128,9 @@ class Mechanism:
         self.length_band = (0.5 * (low + high), 0.5 * (high - low) + LENGTH_TOLERANCE)
         self.segment_floor = read_only([segment_floor(limb.leg) for limb in self.limbs])
         self.segment_floor_clear = bool((self.segment_floor < self.length_band[0] - self.length_band[1] - 1e-9).all())
-        self.closed_form = ClosedFormStart.of(self.model, self.limbs, home.rotation.copy(), home.translation.copy(), self._floating())
+        self.closed_form = ClosedFormStart.of(
+            self.model, self.limbs, home.rotation.copy(), home.translation.copy(), self._floating(), self.limb_columns[:2]
+        )
         radii = [float(np.linalg.norm(limb.platform_point_local)) for limb in self.limbs]
         self.characteristic_length = max(float(np.mean(radii)), 1e-3)
 
@@ -224,8 +229,8 @@ class Mechanism:
 
     @cached_property
     def batch_geometry(self) -> BatchGeometry:
-        """The plain-array description the batched path evaluates (extracted once)."""
-        return BatchGeometry.from_mechanism(self)
+        """The plain-array record every fast path reads (built once; :mod:`.record`)."""
+        return mechanism_record(self)
 
     def analyze_many(self, poses: ArrayLike, wrench: ArrayLike, **options: Any) -> StiffnessBatchResult:
         """Batched analysis of N poses (N x 6); see :func:`parastiff.batch.analyze_many`."""

@@ -14,7 +14,6 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
-from ..batch.geometry import BatchGeometry
 from ..errors import InvalidInputError, renamed_argument_default
 from ..payload import Payload, gravity_vector
 from ..readonly import read_only
@@ -41,7 +40,7 @@ def loaded_geometry(mech: Mechanism, gravity: ArrayLike | None = None, payload: 
             statics needs them on it; use ``analyze_loaded`` pose by pose).
 
     """
-    geometry = BatchGeometry.from_mechanism(mech)
+    geometry = mech.batch_geometry
     model = loaded_model(mech.model, mech.platform_frame_id, payload)
     data = model.createData()
     cfg = mech.home()

@@ -60,7 +60,7 @@ def design_geometry(design: Mapping[str, str], base_model: str = "paper_6sps") -
     text = render_template(template, {**model.args, **design}, robot_name=base_model)
     label = ",".join(f"{k}={v}" for k, v in sorted(design.items()))
     mech = load_mechanism_from_string(text, source=f"{base_model}[{label}]", name=f"{base_model}[{label}]")
-    return BatchGeometry.from_mechanism(mech)
+    return mech.batch_geometry
 
 
 def declared_arguments(text: str, source: str) -> set[str]:
