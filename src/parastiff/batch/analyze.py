@@ -67,7 +67,13 @@ def require_finite(poses: Array, first_row: int = 0) -> None:
         raise InvalidInputError(f"poses must be finite; row {first_row + bad} is {poses[bad].tolist()}")
 
 
-def _solved(geometry: BatchGeometry, solve: Sequence[str] | None) -> tuple[str, ...]:
+def coordinates_to_solve(geometry: BatchGeometry, solve: Sequence[str] | None) -> tuple[str, ...]:
+    """The pose coordinates a batched call solves: ``solve`` checked, or the record's default ones.
+
+    Raises:
+        InvalidInputError: an unknown coordinate, or more of them than fixed-length limbs.
+
+    """
     if solve is None:
         return geometry.default_solved
     names = coordinate_names(solve, "solve")
@@ -201,7 +207,7 @@ def analyze_many(
 
         geometry = replace(geometry, max_condition=positive_real(max_condition, "max_condition"))
     w = real_vector(wrench, 6, "wrench")
-    solved = _solved(geometry, solve)
+    solved = coordinates_to_solve(geometry, solve)
     chosen = _backend(backend)
     raw = pose_array(poses)  # not converted yet: the memory check comes before any allocation of N poses
     n = raw.shape[0]

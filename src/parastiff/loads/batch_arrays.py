@@ -26,16 +26,16 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from types import ModuleType
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..batch.analyze import _solved, as_poses, require_finite
+from ..batch.analyze import as_poses, coordinates_to_solve, require_finite
 from ..batch.closure import solve_free_coordinates
 from ..batch.geometry import BatchGeometry
 from ..batch.inputs import positive_int, real_vector
-from ..batch.kernels import numba_backend
+from ..batch.kernels import layout, numba_backend
+from ..batch.kernels.layout import leg_table
 from ..batch.kernels.status import OK, UNREACHABLE, UNSTABLE
 from ..errors import OptionalDependencyError
 from ..readonly import read_only_view
@@ -80,35 +80,20 @@ def _degrees(coefficients: Array) -> NDArray[np.int64]:
     return out
 
 
-def _leg_constants(loaded: LoadedGeometry, kernel: ModuleType) -> Array:
-    """The kernel's per-leg constants, n x ``kernel.N_CONST`` (its ``C_*`` columns)."""
-    geometry = loaded.geometry
-    out = np.empty((geometry.n_limbs, kernel.N_CONST))
+def _leg_constants(loaded: LoadedGeometry) -> Array:
+    """The loaded kernel's per-leg constants, n x ``N_LOADED_LEG`` (the columns of :mod:`~parastiff.batch.kernels.layout`)."""
+    out = leg_table(loaded.geometry, layout.N_LOADED_LEG)
     low, high = loaded.buckling_low, loaded.buckling_high
     span = high - low
     with np.errstate(invalid="ignore", divide="ignore"):
         scale = np.where(span > 0.0, 1.0 / np.where(span > 0.0, span, 1.0), 0.0)
-    for column, values in (
-        ("C_BX", geometry.platform_points[:, 0]),
-        ("C_BY", geometry.platform_points[:, 1]),
-        ("C_BZ", geometry.platform_points[:, 2]),
-        ("C_AX", geometry.base_points[:, 0]),
-        ("C_AY", geometry.base_points[:, 1]),
-        ("C_AZ", geometry.base_points[:, 2]),
-        ("C_RIG", geometry.factors[:, 0]),
-        ("C_OFF", geometry.factors[:, 1]),
-        ("C_SLOPE", geometry.factors[:, 2]),
-        ("C_LO", geometry.lower_bounds()),
-        ("C_HI", geometry.max_length + geometry.length_tolerance),
-        ("C_Q", loaded.leg_first_moment),
-        ("C_M", loaded.leg_mass),
-        ("C_CHEB_SCALE", scale),
-        ("C_CHEB_SUM", low + high),
-        ("C_YIELD", loaded.yield_forces),
-        ("C_BUCKLING_KNOWN", (~np.isnan(loaded.buckling[:, 0])).astype(np.float64)),
-        ("C_DEGREE", _degrees(loaded.buckling).astype(np.float64)),
-    ):
-        out[:, getattr(kernel, column)] = values
+    out[:, layout.C_Q] = loaded.leg_first_moment
+    out[:, layout.C_M] = loaded.leg_mass
+    out[:, layout.C_CHEB_SCALE] = scale
+    out[:, layout.C_CHEB_SUM] = low + high
+    out[:, layout.C_YIELD] = loaded.yield_forces
+    out[:, layout.C_BUCKLING_KNOWN] = (~np.isnan(loaded.buckling[:, 0])).astype(np.float64)
+    out[:, layout.C_DEGREE] = _degrees(loaded.buckling).astype(np.float64)
     return out
 
 
@@ -184,7 +169,7 @@ def evaluate_loaded(
     geometry = loaded.geometry
     w = real_vector(wrench, 6, "wrench")
     chunk_size = positive_int(chunk_size, "chunk_size")
-    solved = _solved(geometry, solve)
+    solved = coordinates_to_solve(geometry, solve)
     array = as_poses(poses, check_finite=bool(solved))  # else the kernel finds NaN and infinity as it reads the poses
     n, n_limb = array.shape[0], geometry.n_limbs
     status = np.empty(n, dtype=np.int8)
@@ -195,7 +180,7 @@ def evaluate_loaded(
     completed = np.empty((n, 6)) if solved else array
     from ..batch.kernels import compiled_loaded as kernel
 
-    legs = _leg_constants(loaded, kernel)
+    legs = _leg_constants(loaded)
     cheb = np.ascontiguousarray(np.nan_to_num(loaded.buckling))
     constants = (
         1.0 / geometry.characteristic_length,

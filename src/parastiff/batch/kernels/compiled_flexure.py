@@ -1,9 +1,9 @@
 """Numba-compiled kernel for mechanisms whose legs carry moments (flexure joints), imported only when numba is installed.
 
-The layout and stages of :mod:`.compiled` (sub-blocks of ``SUB`` poses held
+The layout and stages of :mod:`.primitives` (sub-blocks of ``SUB`` poses held
 struct-of-arrays, the same pose loading, Cholesky solve, bound and outputs); only
 stage 3 differs. Per limb and pose, on top of the axial term k_a $'_i $'_i^T, the leg's
-bending and torsion stiffness (:mod:`.flexure`) enters K' as rank-one terms in a
+bending and torsion stiffness (:mod:`..flexure`) enters K' as rank-one terms in a
 frame (x, y, e) across and along the leg, y = e x x, r = R b_i:
 
     k_ff w_1 w_1^T + k_ff w_2 w_2^T + (k_s Q + k_t E) in the moment block,
@@ -23,7 +23,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .compiled import (
+from .layout import C_FLEXURE
+from .primitives import (
     BLOCK,
     FAST_MATH,
     K_,
@@ -32,19 +33,22 @@ from .compiled import (
     R_,
     SUB,
     U_,
-    _accumulate,
-    _accumulate_pair,
-    _line,
-    _load_poses,
-    _solve,
-    _store_line,
-    _store_outputs,
+    accumulate,
+    accumulate_pair,
+    leg_constants,
+    limb_line,
+    load_poses,
+    solve_block,
+    store_line,
+    store_outputs,
 )
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _add_flexure_leg(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l, row):
-    """One limb's axial, bending and torsion stiffness into K' for every pose of the sub-block; $' and k_a into ``lv``."""
+def add_flexure_leg(s, lv, legs, i, inv_l):
+    """Leg i's axial, bending and torsion stiffness into K' for every pose of the sub-block; $' and k_a into ``lv``."""
+    lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi = leg_constants(legs, i)
+    row = legs[i, C_FLEXURE:]
     f0, f1, f2, f3 = row[0], row[1], row[2], row[3]
     m0, m1, m2 = row[4], row[5], row[6]
     b0, b1 = row[7], row[8]
@@ -52,10 +56,10 @@ def _add_flexure_leg(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv
     free_a, free_b, spin = row[11] > 0.5, row[12] > 0.5, row[13] > 0.5
     inv_l2 = inv_l * inv_l
     for p in range(SUB):
-        l0, l1, l2, l3, l4, l5, k, outside = _line(s, p, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l)
+        l0, l1, l2, l3, l4, l5, k, outside = limb_line(s, p, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l)
         s[U_ * SUB + p] += outside
-        _accumulate(s, p, l0, l1, l2, l3, l4, l5, k)
-        _store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
+        accumulate(s, p, l0, l1, l2, l3, l4, l5, k)
+        store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
         rx = s[(R_ + 0) * SUB + p] * lx + s[(R_ + 1) * SUB + p] * ly + s[(R_ + 2) * SUB + p] * lz
         ry = s[(R_ + 3) * SUB + p] * lx + s[(R_ + 4) * SUB + p] * ly + s[(R_ + 5) * SUB + p] * lz
         rz = s[(R_ + 6) * SUB + p] * lx + s[(R_ + 7) * SUB + p] * ly + s[(R_ + 8) * SUB + p] * lz
@@ -86,7 +90,7 @@ def _add_flexure_leg(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv
         v3 = (ry * y2 - rz * y1 - rho * x0) * inv_l
         v4 = (rz * y0 - rx * y2 - rho * x1) * inv_l
         v5 = (rx * y1 - ry * y0 - rho * x2) * inv_l
-        _accumulate_pair(s, p, x0, x1, x2, w3, w4, w5, k_ff, y0, y1, y2, v3, v4, v5, k_ff)
+        accumulate_pair(s, p, x0, x1, x2, w3, w4, w5, k_ff, y0, y1, y2, v3, v4, v5, k_ff)
         d = k_s * inv_l2
         g = (k_t - k_s) * inv_l2
         s[(K_ + 9) * SUB + p] += d + g * l0 * l0
@@ -98,49 +102,31 @@ def _add_flexure_leg(s, lv, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _body(
-    poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
-    vwi, defl, kout, forces, cond, status, table, start, stop,
-):  # fmt: skip
-    """Evaluate poses start..stop-1 into the output arrays; ``table``: the limbs' :data:`~parastiff.batch.flexure.COLUMNS` rows."""
-    n_limb = base.shape[0]
+def evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, start, stop):
+    """Evaluate poses start..stop-1 into the output arrays; ``legs`` with the flexure columns from ``C_FLEXURE`` on."""
+    n_limb = legs.shape[0]
     s = np.empty(N_SEG * SUB)
     ln = np.empty(7 * n_limb * SUB)
     w0, w1, w2, w3, w4, w5 = w_scaled[0], w_scaled[1], w_scaled[2], w_scaled[3], w_scaled[4], w_scaled[5]
     for first in range(start, stop, SUB):
         m = min(SUB, stop - first)
-        _load_poses(s, poses, first, m)
+        load_poses(s, poses, first, m)
         for i in range(n_limb):
-            _add_flexure_leg(
-                s, ln[7 * i * SUB : (7 * i + 7) * SUB], local[i, 0], local[i, 1], local[i, 2], base[i, 0], base[i, 1], base[i, 2],
-                rig[i], off[i], slope[i], lo[i], hi[i], inv_l, table[i],
-            )  # fmt: skip
-        _solve(s, w0, w1, w2, w3, w4, w5, max_condition)
-        _store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, kout, forces, cond, status)
+            add_flexure_leg(s, ln[7 * i * SUB : (7 * i + 7) * SUB], legs, i, inv_l)
+        solve_block(s, w0, w1, w2, w3, w4, w5, max_condition)
+        store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, kout, forces, cond, status)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def serial(
-    poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
-    vwi, defl, kout, forces, cond, status, table,
-):  # fmt: skip
+def serial(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status):
     """Evaluate every pose on the calling thread."""
-    _body(
-        poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
-        vwi, defl, kout, forces, cond, status, table, 0, poses.shape[0],
-    )  # fmt: skip
+    evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, 0, poses.shape[0])
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
-def parallel(
-    poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
-    vwi, defl, kout, forces, cond, status, table,
-):  # fmt: skip
+def parallel(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status):
     """Evaluate every pose, blocks of BLOCK poses spread over numba's threads."""
     n = poses.shape[0]
-    blocks = (n + BLOCK - 1) // BLOCK
-    for b in numba.prange(blocks):
-        _body(
-            poses, base, local, rig, off, slope, lo, hi, inv_l, w_scaled, max_condition, want_k, want_f,
-            vwi, defl, kout, forces, cond, status, table, b * BLOCK, min(n, (b + 1) * BLOCK),
-        )  # fmt: skip
+    for b in numba.prange((n + BLOCK - 1) // BLOCK):
+        stop = min(n, (b + 1) * BLOCK)
+        evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, b * BLOCK, stop)

@@ -1,4 +1,4 @@
-"""Numba kernel of the loaded batch (:mod:`.loaded`): statics, K_T and the legs' margins per pose (imported only with numba).
+"""Numba kernel of the loaded batch (:mod:`parastiff.loads.batch_arrays`): statics, K_T and the legs' margins per pose (imported only with numba).
 
 Per pose, with R from roll-pitch-yaw, r_i = R b_i, B_i = p + r_i, L_i, s_i, w_i = r_i x s_i,
 $_i = (s_i; w_i):
@@ -20,7 +20,7 @@ $_i = (s_i; w_i):
 5. each leg's P_cr = f(L) / L^2 (Chebyshev series of f over its stroke, NaN: unknown),
    F_y, and the safety factor min(P_cr / -t (t < 0), F_y / |t|).
 
-Layout: that of :mod:`.compiled` (sub-blocks of ``SUB`` poses held
+Layout: that of :mod:`.primitives` (sub-blocks of ``SUB`` poses held
 struct-of-arrays, the pose loading, K' accumulation and Cholesky shared with it), with
 the segments below added; every stage is a loop over the SUB poses with a branch-free
 body, vectorised across poses. Per leg, the first pass (1-2) keeps s, r, L, 1/L and k
@@ -33,7 +33,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .compiled import (
+from .layout import C_BUCKLING_KNOWN, C_CHEB_SCALE, C_CHEB_SUM, C_DEGREE, C_M, C_Q, C_YIELD
+from .primitives import (
     BLOCK,
     FAST_MATH,
     FLOAT_MAX,
@@ -43,20 +44,17 @@ from .compiled import (
     R_,
     SUB,
     U_,
-    _accumulate,
-    _accumulate_pair,
-    _arm,
-    _inverse_apply,
-    _inverse_factor,
-    _inverse_trace,
-    _load_poses,
-    _lower,
+    accumulate,
+    accumulate_pair,
+    inverse_apply,
+    inverse_factor,
+    inverse_trace,
+    leg_constants,
+    lever_arm,
+    load_poses,
+    lower_triangle,
 )
-from .numba_backend import select_threading_layer
 from .status import NONFINITE, OK, SINGULAR, UNREACHABLE, UNSTABLE
-
-THREADING_LAYER = select_threading_layer()
-
 
 # Segments of the scratch vector beyond the unloaded kernel's (each SUB doubles long).
 W_ = N_SEG  # W + W_g (6) [N, N m]
@@ -76,19 +74,11 @@ N_LOADED = KT_ + 36
 LS_, LR_, LL_, LI_, LK_, LT_, LF_ = 0, 3, 6, 7, 8, 9, 10  # s (3), r (3), L, 1/L, k, t, safety factor
 LEG = 11
 
-# Columns of the per-leg constants (``legs``, n x N_CONST).
-(C_BX, C_BY, C_BZ, C_AX, C_AY, C_AZ, C_RIG, C_OFF, C_SLOPE, C_LO, C_HI, C_Q, C_M) = range(13)
-C_CHEB_SCALE, C_CHEB_SUM, C_YIELD, C_BUCKLING_KNOWN, C_DEGREE = 13, 14, 15, 16, 17
-N_CONST = 18
-"""b [m, platform frame], A [m], n, a, b of k = n / (a + b L), the stroke [m], q [kg m], m [kg],
-the curve's x = (2 L - C_CHEB_SUM) C_CHEB_SCALE (its low + high [m] and 1 / (high - low), 0 for
-a single length [1/m]), F_y [N] (NaN: unknown), 1.0 where the buckling curve is known, its degree."""
-
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH, inline="always")
 def _leg(s, p, bx, by, bz, ax, ay, az, rig, off, slope, lo, hi, q, m, gx, gy, gz):
     """One leg at pose p: s, r, L, 1/L, k, the stroke flag and its weight share F at B (step 1-2)."""
-    rx, ry, rz, ux, uy, uz = _arm(s, p, bx, by, bz, ax, ay, az)
+    rx, ry, rz, ux, uy, uz = lever_arm(s, p, bx, by, bz, ax, ay, az)
     length = np.sqrt(ux * ux + uy * uy + uz * uz)
     outside = 1.0 if (length < lo) | (length > hi) else 0.0
     inv = 1.0 / length
@@ -131,9 +121,8 @@ def _add_weight(s, p, rx, ry, rz, fx, fy, fz):
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
 def _first_pass(s, ln, legs, i, pair, inv_l, gx, gy, gz):
     """Steps 1-2 of leg i (and i + 1 when ``pair``) for every pose of the sub-block."""
-    c = legs[i]
-    bx, by, bz, ax, ay, az = c[C_BX], c[C_BY], c[C_BZ], c[C_AX], c[C_AY], c[C_AZ]
-    rig, off, slope, lo, hi, q, m = c[C_RIG], c[C_OFF], c[C_SLOPE], c[C_LO], c[C_HI], c[C_Q], c[C_M]
+    bx, by, bz, ax, ay, az, rig, off, slope, lo, hi = leg_constants(legs, i)
+    q, m = legs[i, C_Q], legs[i, C_M]
     lv = ln[LEG * i * SUB : LEG * (i + 1 + pair) * SUB]  # one array for both legs: one alias check, not three
     if not pair:
         for p in range(SUB):
@@ -142,13 +131,12 @@ def _first_pass(s, ln, legs, i, pair, inv_l, gx, gy, gz):
             )
             s[U_ * SUB + p] += outside
             wx, wy, wz = (ry * sz - rz * sy) * inv_l, (rz * sx - rx * sz) * inv_l, (rx * sy - ry * sx) * inv_l
-            _accumulate(s, p, sx, sy, sz, wx, wy, wz, k)
+            accumulate(s, p, sx, sy, sz, wx, wy, wz, k)
             _add_weight(s, p, rx, ry, rz, fx, fy, fz)
             _store_leg(lv, 0, p, sx, sy, sz, rx, ry, rz, length, inv, k)
         return
-    d = legs[i + 1]
-    bx2, by2, bz2, ax2, ay2, az2 = d[C_BX], d[C_BY], d[C_BZ], d[C_AX], d[C_AY], d[C_AZ]
-    rig2, off2, slope2, lo2, hi2, q2, m2 = d[C_RIG], d[C_OFF], d[C_SLOPE], d[C_LO], d[C_HI], d[C_Q], d[C_M]
+    bx2, by2, bz2, ax2, ay2, az2, rig2, off2, slope2, lo2, hi2 = leg_constants(legs, i + 1)
+    q2, m2 = legs[i + 1, C_Q], legs[i + 1, C_M]
     for p in range(SUB):
         sx, sy, sz, rx, ry, rz, length, inv, k, outside, fx, fy, fz = _leg(
             s, p, bx, by, bz, ax, ay, az, rig, off, slope, lo, hi, q, m, gx, gy, gz
@@ -159,7 +147,7 @@ def _first_pass(s, ln, legs, i, pair, inv_l, gx, gy, gz):
         s[U_ * SUB + p] += outside + outside2
         wx, wy, wz = (ry * sz - rz * sy) * inv_l, (rz * sx - rx * sz) * inv_l, (rx * sy - ry * sx) * inv_l
         vx, vy, vz = (oy * tz - oz * ty) * inv_l, (oz * tx - ox * tz) * inv_l, (ox * ty - oy * tx) * inv_l
-        _accumulate_pair(s, p, sx, sy, sz, wx, wy, wz, k, tx, ty, tz, vx, vy, vz, k2)
+        accumulate_pair(s, p, sx, sy, sz, wx, wy, wz, k, tx, ty, tz, vx, vy, vz, k2)
         _add_weight(s, p, rx, ry, rz, fx, fy, fz)
         _add_weight(s, p, ox, oy, oz, hx, hy, hz)
         _store_leg(lv, 0, p, sx, sy, sz, rx, ry, rz, length, inv, k)
@@ -199,12 +187,12 @@ def _start(s, wrench, gravity, platform_mass, platform_com):
 def _balance(s, inv_l, max_condition):
     """Step 1's factor and bound, step 3's D and the status so far, for every pose of the sub-block."""
     for p in range(SUB):
-        a = _lower(s, K_, p)
-        bad, m = _inverse_factor(a)
+        a = lower_triangle(s, K_, p)
+        bad, m = inverse_factor(a)
         trace = a[0] + a[2] + a[5] + a[9] + a[14] + a[20]
-        bound = trace * _inverse_trace(m)
+        bound = trace * inverse_trace(m)
         w3, w4, w5 = s[(W_ + 3) * SUB + p] * inv_l, s[(W_ + 4) * SUB + p] * inv_l, s[(W_ + 5) * SUB + p] * inv_l
-        d0, d1, d2, d3, d4, d5 = _inverse_apply(m, s[(W_ + 0) * SUB + p], s[(W_ + 1) * SUB + p], s[(W_ + 2) * SUB + p], w3, w4, w5)
+        d0, d1, d2, d3, d4, d5 = inverse_apply(m, s[(W_ + 0) * SUB + p], s[(W_ + 1) * SUB + p], s[(W_ + 2) * SUB + p], w3, w4, w5)
         code = UNREACHABLE if s[U_ * SUB + p] > 0.0 else (SINGULAR if bad | (bound >= max_condition) else OK)
         s[ST_ * SUB + p] = code
         s[(D_ + 0) * SUB + p] = d0
@@ -302,7 +290,7 @@ def _tangent(s, inv_l, want_k):
     l2 = l_char * l_char
     inv_l2 = inv_l * inv_l
     for p in range(SUB):
-        a = _lower(s, K_, p)  # K' = S K_e S
+        a = lower_triangle(s, K_, p)  # K' = S K_e S
         tl = (
             s[(TL_ + 0) * SUB + p],
             s[(TL_ + 1) * SUB + p],
@@ -360,7 +348,7 @@ def _tangent(s, inv_l, want_k):
             a[19] + 0.5 * (b21 + b12) * inv_l2,
             a[20] + b22 * inv_l2,
         )
-        unstable, _ = _inverse_factor(sym)
+        unstable, _ = inverse_factor(sym)
         code = s[ST_ * SUB + p]
         s[ST_ * SUB + p] = UNSTABLE if unstable & (code == OK) else code
         if want_k:
@@ -432,33 +420,16 @@ def _store(s, ln, first, m, n_limb, want_k, out_k, out_t, out_sf, out_d, status)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _body(
-    poses,
-    legs,
-    cheb,
-    inv_l,
-    max_condition,
-    wrench,
-    gravity,
-    platform_mass,
-    platform_com,
-    want_k,
-    out_k,
-    out_t,
-    out_sf,
-    out_d,
-    status,
-    start,
-    stop,
-):
-    """Poses start..stop-1, sub-block by sub-block (module docstring)."""
+def _body(poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, outputs, start, stop):
+    """Poses start..stop-1, sub-block by sub-block (module docstring); ``outputs`` = (out_k, out_t, out_sf, out_d, status)."""
+    out_k, out_t, out_sf, out_d, status = outputs
     n_limb = legs.shape[0]
     s = np.empty(N_LOADED * SUB)
     ln = np.empty(LEG * n_limb * SUB)
     gx, gy, gz = gravity[0], gravity[1], gravity[2]
     for first in range(start, stop, SUB):
         m = min(SUB, stop - first)
-        _load_poses(s, poses, first, m)
+        load_poses(s, poses, first, m)
         _start(s, wrench, gravity, platform_mass, platform_com)
         for i in range(0, n_limb, 2):
             _first_pass(s, ln, legs, i, i + 1 < n_limb, inv_l, gx, gy, gz)
@@ -472,46 +443,16 @@ def _body(
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
 def evaluate(
-    poses,
-    legs,
-    cheb,
-    inv_l,
-    max_condition,
-    wrench,
-    gravity,
-    platform_mass,
-    platform_com,
-    want_k,
-    out_k,
-    out_t,
-    out_sf,
-    out_d,
-    status,
+    poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, out_k, out_t, out_sf, out_d, status
 ):
     """Every pose of ``poses`` (N x 6), blocks of :data:`BLOCK` poses in parallel.
 
-    ``legs``: the per-leg constants (n x N_CONST, columns ``C_*``); ``cheb``: n x (degree + 1)
+    ``legs``: the per-leg constants (n x ``N_LOADED_LEG``, the columns of :mod:`.layout`); ``cheb``: n x (degree + 1)
     Chebyshev coefficients of f [N m^2]; ``out_k`` is written only when ``want_k``.
     """
     n = poses.shape[0]
     blocks = (n + BLOCK - 1) // BLOCK
     for b in numba.prange(blocks):
-        _body(
-            poses,
-            legs,
-            cheb,
-            inv_l,
-            max_condition,
-            wrench,
-            gravity,
-            platform_mass,
-            platform_com,
-            want_k,
-            out_k,
-            out_t,
-            out_sf,
-            out_d,
-            status,
-            b * BLOCK,
-            min(n, (b + 1) * BLOCK),
-        )
+        outputs = (out_k, out_t, out_sf, out_d, status)
+        stop = min(n, (b + 1) * BLOCK)
+        _body(poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, outputs, b * BLOCK, stop)

@@ -15,7 +15,7 @@ so N poses cost one pass over the N x 6 input and the outputs. Per pose:
    marked UNDECIDED for an exact check by the caller.
 4. D' = K'^-1 W' by two triangular solves (W' = S W), D = S D', VWI = 1/(W'.D').
 
-The kernels live in ``compiled`` (compiled on first use, cached on disk);
+The kernels live in ``compiled`` and ``compiled_flexure`` (compiled on first use, cached on disk; their stages in ``primitives``, the legs' table in ``layout``);
 a serial twin serves callers
 that parallelise themselves (Dask worker threads).
 
@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 
 from ..results import empty_outputs
+from .layout import leg_table
 
 TBB_MIN_INTERFACE = 12060
 """TBB_runtime_interface_version numba's tbb layer needs (TBB 2021 update 6)."""
@@ -152,7 +153,6 @@ def evaluate_numba(
     n_pose, n_limb = poses.shape[0], geometry.n_limbs
     inv_l = 1.0 / geometry.characteristic_length
     scale = np.array([1.0, 1.0, 1.0, inv_l, inv_l, inv_l])
-    tol = geometry.length_tolerance
     if out is None:
         out = empty_outputs(n_pose, n_limb, want_stiffness, want_forces)
     kout = out["stiffness"] if want_stiffness else np.empty((1, 6, 6))
@@ -161,22 +161,17 @@ def evaluate_numba(
     if not poses.flags.writeable:  # numba would compile another specialisation for read-only input
         poses = poses.copy()
     kernel: Any = compiled.parallel if parallel else compiled.serial
-    extra: tuple[np.ndarray, ...] = ()
-    if geometry.flexure is not None:  # legs that carry moments: the kernel of compiled_flexure
+    if geometry.flexure is None:
+        legs = leg_table(geometry)
+    else:  # legs that carry moments: the kernel of compiled_flexure, their flexure rows beside the constants
         from . import compiled_flexure as flexure
 
         kernel = flexure.parallel if parallel else flexure.serial
-        extra = (np.ascontiguousarray(geometry.flexure.table),)
+        legs = np.hstack([leg_table(geometry), geometry.flexure.table])
     with launch_guard() if parallel else contextlib.nullcontext():  # workqueue, or a layer not started yet: one launch at a time
         kernel(
             poses,
-            np.ascontiguousarray(geometry.base_points),
-            np.ascontiguousarray(geometry.platform_points),
-            np.ascontiguousarray(geometry.factors[:, 0]),
-            np.ascontiguousarray(geometry.factors[:, 1]),
-            np.ascontiguousarray(geometry.factors[:, 2]),
-            geometry.lower_bounds(),
-            geometry.max_length + tol,
+            legs,
             inv_l,
             np.ascontiguousarray(wrench * scale),
             float(geometry.max_condition),
@@ -188,6 +183,5 @@ def evaluate_numba(
             forces,
             out["condition_number"],
             out["status"],
-            *extra,
         )
     return out
