@@ -15,7 +15,7 @@ bites here:
   coordinate axes, and the tests assert that rule, never LAPACK's pick;
 - numba kernels compiled for one CPU, or loaded from the cache, may differ in the last
   digit from another process's: compare across processes with a stated tolerance, not ==;
-- hypothesis runs derandomized (tests/test_properties.py): the same examples everywhere.
+- hypothesis runs derandomized (tests/test_stiffness_properties.py): the same examples everywhere.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 The cubic hexapod: its six legs lie on six edges of a cube of side a (the skew hexagon
 that avoids two opposite vertices), the cube's diagonal along z, each leg the middle
 part of its edge, from alpha a to beta a along it. About the cube centre, with
-legs of equal axial stiffness k (derived in tests/test_modes.py):
+legs of equal axial stiffness k (derived in tests/test_modes_pose.py):
 
     K = diag(2k I_3, k a^2 / 2 (I + 1 1^T) in cube axes)
       = diag(2k, 2k, 2k, k a^2 / 2, k a^2 / 2, 2 k a^2) in the frame whose z is the diagonal.

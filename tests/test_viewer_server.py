@@ -24,7 +24,7 @@ import pytest
 
 from parastiff.cli.main import main
 
-from .test_viewer_cli import POSE, STOP_TIMEOUT, gone, listening_sockets, still_listening
+from .test_cli_view import POSE, STOP_TIMEOUT, gone, listening_sockets, still_listening
 
 LOOPBACK_HEX = "0100007F"  # 127.0.0.1 as /proc/net/tcp writes it (host byte order, little-endian machine)
 SECOND_LOOPBACK = "127.0.0.2"  # also on the loopback interface (127.0.0.0/8): another address that stays on this machine

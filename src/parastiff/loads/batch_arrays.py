@@ -9,7 +9,7 @@ quantities, at the commanded poses (numba kernel, :mod:`..batch.kernels.compiled
   platform joint B) carries, by its moment balance about A, the share
   mu = sum_j m_j d_j(L) / L = (q + m L) / L [kg] (q = sum_below m_j d_j - sum_above m_j e_j,
   m = sum_above m_j) of its weight's component across the leg at B: the force
-  mu (g - (g.s) s) on the platform there (tests/test_statics.py by hand, generalised).
+  mu (g - (g.s) s) on the platform there (tests/test_loads_statics.py by hand, generalised).
   The platform then balances its own weight (payload included) and those forces through
   the line wrenches: sum_i t_i $_i = W + W_g, solved as t_i = k_i $_i . K_e^-1 (W + W_g)
   (rigid statics for six legs, the elastic split for more);
@@ -19,7 +19,7 @@ quantities, at the commanded poses (numba kernel, :mod:`..batch.kernels.compiled
   (:mod:`..loads.buckling_curve`) and its yield force (:mod:`..loads.strength`).
 
 It agrees with ``analyze_loaded(...)``'s ``forces_total``, ``tangent_stiffness_commanded``
-and ``limits`` (tests/test_batch_loaded.py).
+and ``limits`` (tests/test_loads_batch.py).
 """
 
 from __future__ import annotations

@@ -47,14 +47,20 @@ def add_limb_pair(s, lv, legs, i, inv_l, store):
     """
     lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi = leg_constants(legs, i)
     mx, my, mz, bx, by, bz, rig2, off2, slope2, lo2, hi2 = leg_constants(legs, i + 1)
+    if not store:  # a loop of its own: a test inside it would keep LLVM from vectorising across poses
+        for p in range(SUB):
+            l0, l1, l2, l3, l4, l5, k, outside = limb_line(s, p, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l)
+            n0, n1, n2, n3, n4, n5, kn, outside2 = limb_line(s, p, mx, my, mz, bx, by, bz, rig2, off2, slope2, lo2, hi2, inv_l)
+            s[U_ * SUB + p] += outside + outside2
+            accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn)
+        return
     for p in range(SUB):
         l0, l1, l2, l3, l4, l5, k, outside = limb_line(s, p, lx, ly, lz, ax, ay, az, rig, off, slope, lo, hi, inv_l)
         n0, n1, n2, n3, n4, n5, kn, outside2 = limb_line(s, p, mx, my, mz, bx, by, bz, rig2, off2, slope2, lo2, hi2, inv_l)
         s[U_ * SUB + p] += outside + outside2
         accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn)
-        if store:
-            store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
-            store_line(lv, 7 * SUB + p, n0, n1, n2, n3, n4, n5, kn)
+        store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
+        store_line(lv, 7 * SUB + p, n0, n1, n2, n3, n4, n5, kn)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)

@@ -49,7 +49,7 @@ def test_a_tube_and_rod_leg_is_a_stepped_column() -> None:
     assert pieces is not None and [p[0] for p in pieces] == pytest.approx([0.55, 0.55], rel=1e-15)
     expected = critical_load(pieces)
     assert buckling_load(telescopic(), 1.1) == pytest.approx(expected, rel=1e-15)
-    # Between the Euler loads of a column all rod and all tube (tests/test_buckling.py checks the stepped column itself).
+    # Between the Euler loads of a column all rod and all tube (tests/test_loads_buckling.py checks the stepped column itself).
     tube_ei, rod_ei = pieces[0][1], pieces[1][1]
     assert euler_load(1.0, rod_ei, 1.1) < expected < euler_load(1.0, tube_ei, 1.1)
     # Yield: the weaker section (the rod, 60/40 mm) at 355 MPa.
