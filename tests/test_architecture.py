@@ -238,3 +238,8 @@ def test_the_batched_paths_read_the_record_not_the_mechanism():
             if isinstance(node, ast.ImportFrom) and "kinematics" in (node.module or ""):
                 found.append(f"{path.relative_to(ROOT)}:{node.lineno}")
     assert found == []
+
+
+def test_at_most_eight_loose_modules_at_the_package_top():
+    loose = sorted(p.name for p in PACKAGE.glob("*.py") if p.name not in ("__init__.py", "__main__.py"))
+    assert len(loose) <= 8, loose

@@ -173,8 +173,9 @@ def test_the_batched_frequencies_are_the_single_pose_ones(name: str) -> None:
     poses = mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (6, 6)) * np.array([0.02, 0.02, 0.02, 0.05, 0.05, 0.05])
     payload = Payload(7.0, np.array([0.01, 0.02, 0.05]), np.array([[0.2, 0.01, 0.0], [0.01, 0.3, 0.02], [0.0, 0.02, 0.25]]))
     batch = mech.frequencies_many(poses, payload=payload)
-    assert (batch.status == 0).sum() >= 4
-    for i in np.flatnonzero(batch.status == 0):
+    assert batch.ok.sum() >= 4
+    np.testing.assert_array_equal(batch.ok, batch.status == 0)
+    for i in np.flatnonzero(batch.ok):
         cfg = mech.at(batch.poses[i])
         m_x = np.array(cfg.mass_matrix(payload).matrix)
         np.testing.assert_allclose(batch.mass_matrices[i], m_x, rtol=0, atol=1e-10 * np.abs(m_x).max())

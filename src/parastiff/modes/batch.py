@@ -182,6 +182,11 @@ class FrequencyBatchResult:
     mass_matrices: Array
 
     @property
+    def ok(self) -> NDArray[np.bool_]:
+        """Poses analysed (status OK)."""
+        return self.status == OK
+
+    @property
     def first(self) -> Array:
         """f1 [Hz] of every pose (NaN where status is not ok)."""
         return self.frequencies[:, 0]
