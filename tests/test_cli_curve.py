@@ -49,3 +49,59 @@ def test_bad_scales_are_refused_in_one_line(tmp_path, capsys, scale, message) ->
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
     assert not list(tmp_path.iterdir())
+
+
+def _json_limit(capsys, wrench: str, tmp_path) -> dict | None:  # type: ignore[no-untyped-def]
+    import json
+
+    assert main(["curve", "paper_6sps", "--wrench", wrench, "--json", "--no-png", "--out", str(tmp_path / "c")]) == 0
+    captured = capsys.readouterr()
+    assert captured.err == ""  # no numpy warning, nothing else, reaches the user
+    return json.loads(captured.out)["limit"]
+
+
+def test_the_exact_path_stops_at_the_first_limit_and_names_it(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    # paper_6sps: steel rods of 60 mm (A = 2.83e-3 m^2, yield 355 MPa: F_y = 1.004e6 N), stroke [0.3, 0.6] m.
+    assert _json_limit(capsys, "0,0,-1e3,0,0,0", tmp_path) is None  # 10 kN at most: far from every limit
+    yielded = _json_limit(capsys, "0,0,-1e6,0,0,0", tmp_path)
+    assert yielded is not None and yielded["kind"] == "yield" and yielded["limb"] == "leg1"
+    # The path stops at the first sample whose leg force passes F_y: the one before it carries less.
+    mech = parastiff.load("paper_6sps")
+    curve = mech.home().load_deflection_curve([0, 0, -1e6, 0, 0, 0], np.linspace(0, 10, 50))
+    stop = int(np.flatnonzero(curve.scales == curve.limit)[0])
+    assert np.isnan(curve.nonlinear[stop:]).all() and np.isfinite(curve.nonlinear[:stop]).all()
+    assert np.abs(curve.tensions[stop - 1]).max() < 1.0042e6 < 1.0 / 0.975 * np.abs(curve.tensions[stop - 1]).max() * 1.2
+    # Beyond any material: the legs' lengths leave their stroke first; past floating point, no equilibrium.
+    assert _json_limit(capsys, "0,0,-1e14,0,0,0", tmp_path)["kind"] == "length"
+    assert _json_limit(capsys, "0,0,-1e300,0,0,0", tmp_path)["kind"] == "equilibrium"
+
+
+def test_a_first_load_no_configuration_carries_is_one_line_and_exit_2(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
+    code = main(["curve", "paper_6sps", "--wrench", "0,0,-1e10,0,0,0", "--scale", "1:2:3", "--out", str(tmp_path / "c")])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1
+    assert "no configuration carries the first load of the path" in err and "leg leg1" in err
+    assert not (tmp_path / "c.csv").exists()
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["analyze", "paper_6sps", "--wrench", "1e300,1e300,1e300,1e300,1e300,1e300", "--json"],
+        ["analyze", "paper_6sps", "--wrench", "0,0,-1e308,0,0,0"],
+        ["analyze", "paper_6sps", "--wrench", "1e-320,0,0,0,0,0", "--json"],
+        ["curve", "paper_6sps", "--wrench", "0,0,-1e300,0,0,0", "--json", "--no-png"],
+        ["curve", "paper_6sps", "--wrench", "0,0,-1e14,0,0,0", "--no-png"],
+    ],
+    ids=["analyze-1e300", "analyze-1e308-text", "analyze-subnormal", "curve-1e300", "curve-1e14"],
+)
+def test_extreme_loads_print_no_numpy_warning(command, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    # A real process: in-process, pytest would collect a warning before it reached stderr.
+    import subprocess
+    import sys
+
+    if command[0] == "curve":
+        command = [*command, "--out", str(tmp_path / "c")]
+    done = subprocess.run([sys.executable, "-m", "parastiff", *command], capture_output=True, text=True, timeout=300, check=False)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr == ""

@@ -55,11 +55,27 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
 
 
+NUMPY_FLOATING_POINT_WARNINGS = (
+    r"(overflow|underflow|invalid value|divide by zero) encountered",
+    r"Mean of empty slice",
+    r"Degrees of freedom <= 0",
+    r"All-NaN (slice|axis) encountered",
+)
+"""The messages of numpy's RuntimeWarnings about floating-point results (numpy's errstate and nan-functions)."""
+
+
 @contextlib.contextmanager
 def _warnings_as_lines() -> Iterator[None]:
-    """Print each ParastiffWarning as one line on stderr (other warnings as Python prints them)."""
+    """Print each ParastiffWarning as one line on stderr (other warnings as Python prints them).
+
+    numpy's floating-point warnings (an overflow under an absurd load, a NaN in a
+    reduction) never reach the user: the numbers they concern are reported as such
+    (``null`` with a status in JSON, "not finite" in text), so the warning adds only noise.
+    """
     with warnings.catch_warnings():
         warnings.simplefilter("default", ParastiffWarning)
+        for message in NUMPY_FLOATING_POINT_WARNINGS:
+            warnings.filterwarnings("ignore", message=message, category=RuntimeWarning)
         original = warnings.showwarning
 
         def show(message: Any, category: type[Warning], filename: str, lineno: int, file: Any = None, line: str | None = None) -> None:

@@ -147,6 +147,8 @@ def solve_equilibrium(
     r0, p0 = np.array(rotation, dtype=np.float64), np.array(position, dtype=np.float64)
     rot, pos = (r0.copy(), p0.copy()) if start is None else (np.array(start[0], dtype=np.float64), np.array(start[1], dtype=np.float64))
     scale = float(np.linalg.norm(wrench)) + (0.0 if weight is None else float(np.linalg.norm(weight.forces)))
+    if not np.isfinite(scale):
+        raise EquilibriumError(f"{name}: the load is too large to evaluate in floating point (its norm overflows)", residual=np.inf)
     scale = max(scale, 1e-300)
     residual = np.inf
     size = max(float(np.abs(legs.platform_points_local).max()), float(legs.rest_lengths.max()))
@@ -154,6 +156,8 @@ def solve_equilibrium(
     for iterations in range(MAX_ITERATIONS + 1):
         r, k, _ = residual_and_tangent(legs, rot, pos, wrench, weight)
         residual = float(np.linalg.norm(r))
+        if not np.isfinite(residual):
+            raise EquilibriumError(f"{name}: the path left the range of floating point (a residual of {residual})", residual=residual)
         if residual <= RESIDUAL_TOLERANCE * scale:
             break
         if iterations == MAX_ITERATIONS:

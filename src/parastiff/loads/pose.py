@@ -167,8 +167,15 @@ class LoadCurve:
         scales: the load factors lambda (m); the load is lambda W (gravity, when on, stays 1 g).
         linear: K^-1 (lambda W + W_g) (m x 6) [m, rad].
         nonlinear: the exact equilibrium's displacement (m x 6) [m, rad]; NaN rows past ``limit``.
-        tensions: the legs' forces at the exact equilibrium (m x n) [N].
-        limit: the first load factor with no equilibrium (K_T singular, or Newton lost), or None.
+        tensions: the legs' forces at the exact equilibrium (m x n) [N]; NaN rows past ``limit``.
+        limit: the first load factor at which the path meets a limit, or None; the exact
+            columns stop before it.
+        limit_kind: which limit: "equilibrium" (no equilibrium: K_T singular or Newton
+            lost), "length" (a leg outside its length range by more than
+            :data:`LENGTH_OVERSHOOT` of its length, or its fixed segments overlapping),
+            "yield" or "buckling" (a leg's safety factor below 1); None without a limit.
+        limit_limb: the leg that meets it (the first in limb order), or None.
+        limit_reason: one line saying what was met, or None.
 
     """
 
@@ -177,6 +184,16 @@ class LoadCurve:
     nonlinear: Matrix
     tensions: Matrix
     limit: float | None
+    limit_kind: str | None = None
+    limit_limb: str | None = None
+    limit_reason: str | None = None
+
+
+LENGTH_OVERSHOOT = 1e-3
+"""How far [fraction of its length] a leg may be stretched or shortened past its length range
+(its stroke, or its fixed length) along a load path before the path stops: the elastic
+strain of a steel rod at yield is 1.7e-3, so a leg with a stated strength meets its yield
+limit first."""
 
 
 def load_deflection_curve(
@@ -186,7 +203,16 @@ def load_deflection_curve(
     gravity: ArrayLike | bool | None = None,
     payload: Payload | None = None,
 ) -> LoadCurve:
-    """Linear and exact deflection under lambda ``wrench`` for every lambda of ``scales`` (ascending), following the path."""
+    """Linear and exact deflection under lambda ``wrench`` for every lambda of ``scales`` (ascending), following the path.
+
+    The exact path stops at the first limit it meets (:class:`LoadCurve`: no equilibrium, a
+    leg's length, its yield or buckling load).
+
+    Raises:
+        EquilibriumError: the first load of the path already meets a limit (no
+            configuration carries it).
+
+    """
     w = finite_vector(wrench, 6, "wrench")
     lam = np.asarray(scales, dtype=np.float64)
     static = None if gravity is None or gravity is False else solve_gravity_statics(cfg, None if gravity is True else gravity, payload)
@@ -199,16 +225,44 @@ def load_deflection_curve(
     tensions = np.full((lam.size, len(cfg.mechanism.limbs)), np.nan)
     rotation, position = cfg.pose.rotation, np.array(cfg.reference_point)
     start: tuple[Matrix, Vector] | None = None
-    limit = None
+    curves = buckling_curves(cfg.mechanism)
     for i, factor in enumerate(lam):
         try:
             eq = solve_equilibrium(legs, rotation, position, factor * w, loads, cfg.mechanism.name, start=start)
-        except EquilibriumError:
-            limit = float(factor)
-            break
+        except EquilibriumError as exc:
+            met: tuple[str, str | None, str] | None = ("equilibrium", None, f"no equilibrium ({str(exc).split(': ', 1)[-1]})")
+        else:
+            met = _limit_met(cfg, legs, eq, curves)
+        if met is not None:
+            kind, limb, what = met
+            if i == 0:
+                raise EquilibriumError(
+                    f"{cfg.mechanism.name}: no configuration carries the first load of the path (lambda = {factor:.6g}): {what}"
+                )
+            return LoadCurve(lam, linear, nonlinear, tensions, float(factor), kind, limb, f"at lambda = {factor:.6g}, {what}")
         nonlinear[i], tensions[i] = eq.displacement, eq.tensions
         start = (eq.rotation, eq.position)
-    return LoadCurve(lam, linear, nonlinear, tensions, limit)
+    return LoadCurve(lam, linear, nonlinear, tensions, None)
+
+
+def _limit_met(cfg: Configuration, legs: Legs, eq: Equilibrium, curves: list[BucklingCurve | None]) -> tuple[str, str | None, str] | None:
+    """The first limit (kind, leg, what) an equilibrium passes, legs in limb order, lengths before strength; or None."""
+    mech = cfg.mechanism
+    lengths = np.linalg.norm(legs.platform_points(eq.rotation, eq.position) - legs.base_points, axis=1)
+    low, high = mech.length_limits
+    for i, limb in enumerate(mech.limbs):
+        length, margin = float(lengths[i]), LENGTH_OVERSHOOT * float(legs.rest_lengths[i])
+        if not np.isfinite(length) or length <= float(mech.segment_floor[i]):
+            return "length", limb.name, f"leg {limb.name} would be {length:.6g} m long, no longer than its fixed segments"
+        if not low[i] - margin <= length <= high[i] + margin:
+            return "length", limb.name, f"leg {limb.name} would be {length:.6g} m long, outside its range [{low[i]:.6g}, {high[i]:.6g}] m"
+    for limb, length, force, curve in zip(mech.limbs, lengths, eq.tensions, curves, strict=True):
+        strength = leg_limit(limb.leg, float(length), float(force), limb.name, curve)
+        factor = strength.safety_factor
+        if factor is not None and factor < 1.0:
+            what = f"leg {limb.name} carries {force:.6g} N: {strength.governing} (safety factor {factor:.3g})"
+            return str(strength.governing), limb.name, what
+    return None
 
 
 def two_force_legs(cfg: Configuration, about: ReferencePoint | None = None) -> Legs:

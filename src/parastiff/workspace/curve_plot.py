@@ -38,7 +38,7 @@ def curve_png(curve: LoadCurve, title: str) -> bytes:
     if curve.limit is not None:
         for ax in (top, bottom):
             ax.axvline(curve.limit, color="red", linewidth=0.8)
-        bottom.text(curve.limit, 0, f" no equilibrium from {curve.limit:.4g}", color="red", fontsize=7)
+        bottom.text(curve.limit, 0, f" {curve.limit_kind} limit at {curve.limit:.4g}", color="red", fontsize=7)
     bottom.set_xlabel("load factor lambda (load = lambda W)")
     top.set_title(title, fontsize=8)
     fig.tight_layout()

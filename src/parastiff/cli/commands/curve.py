@@ -69,10 +69,18 @@ def run(args: argparse.Namespace) -> int:
     if last is not None:
         scale = np.concatenate([np.ones(3), np.full(3, mech.characteristic_length)])
         size = float(np.linalg.norm(curve.nonlinear[last] * scale))
-        gap = float(np.linalg.norm((curve.nonlinear[last] - curve.linear[last]) * scale)) / size if size > 0 else 0.0
+        gap = float(np.linalg.norm((curve.nonlinear[last] - curve.linear[last]) * scale)) / size if size > 0 else None
     if args.json:
         print_json(
-            {"model": mech.name, "files": [str(p) for p in written], "samples": count, "limit": curve.limit, "linearity_error_at_end": gap}
+            {
+                "model": mech.name,
+                "files": [str(p) for p in written],
+                "samples": count,
+                "limit": None
+                if curve.limit is None
+                else {"scale": curve.limit, "kind": curve.limit_kind, "limb": curve.limit_limb, "reason": curve.limit_reason},
+                "linearity_error_at_end": gap,
+            }
         )
         return 0
     for path in written:
@@ -80,5 +88,5 @@ def run(args: argparse.Namespace) -> int:
     if gap is not None:
         print(f"at lambda = {curve.scales[last]:.6g}: linear vs exact deflection differ by {gap:.3e} (relative)")
     if curve.limit is not None:
-        print(f"no equilibrium from lambda = {curve.limit:.6g} on (K_T singular or Newton lost): the curve stops there")
+        print(f"the exact path stops {curve.limit_reason}")
     return 0
