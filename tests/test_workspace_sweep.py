@@ -239,3 +239,37 @@ def test_a_scheduler_address_that_never_answers_in_dasks_protocol_fails_in_one_l
     finally:
         server.kill()
         server.wait(timeout=10)
+
+
+@pytest.mark.slow  # a Dask scheduler and worker as processes, the scheduler killed
+def test_a_scheduler_killed_mid_sweep_is_one_cluster_error(grid, geometries):
+    require_module("distributed", "pip install parastiff[distributed]")
+    port = unused_port()
+    address = f"tcp://127.0.0.1:{port}"
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    scheduler = subprocess.Popen(
+        [sys.executable, "-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], **quiet
+    )
+    worker = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1", "--no-dashboard"], **quiet)
+    big = WorkspaceGrid.product(
+        {"x": np.linspace(-0.1, 0.1, 50), "y": np.linspace(-0.1, 0.1, 50), "yaw": np.linspace(-0.3, 0.3, 160)},
+        parastiff.load("paper_6sps").home_pose.as_vector(),
+    )
+    killed: list[float] = []
+
+    def kill_the_scheduler(done: int, total: int) -> None:  # after the first finished task: mid-sweep
+        if not killed:
+            scheduler.kill()
+            killed.append(time.monotonic())
+
+    try:
+        with pytest.raises(ClusterError) as info:
+            sweep_designs(DESIGNS[:1], big, geometries=geometries[:1], chunk_size=20000, scheduler=address, progress=kill_the_scheduler)
+    finally:
+        for process in (worker, scheduler):
+            process.kill()
+            process.wait(KILL_TIMEOUT)
+    assert killed, "the sweep ended before a task finished"
+    message = str(info.value)
+    assert "\n" not in message and message.startswith("lost the connection to the Dask scheduler at tcp://127.0.0.1:")
+    assert "sweep tasks unfinished" in message

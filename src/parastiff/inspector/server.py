@@ -40,11 +40,13 @@ import sys
 import time
 import webbrowser
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 from urllib.parse import urlencode
 
 import tornado.httpserver
+import tornado.iostream
 import tornado.netutil
 import tornado.web
 import tornado.websocket
@@ -74,6 +76,16 @@ PAGE_GONE_GRACE = 3.0
 FIRST_CONTACT_TIMEOUT = 120.0
 """Seconds a watched server waits for its browser's first page."""
 WATCH_PERIOD = 0.25
+MAX_MAPS = 2
+"""Maps computed at once, each on a thread of its own off the I/O loop; one more is answered 503."""
+IDLE_TIMEOUT = 60.0
+"""[s] a connection that sends no complete request header for this long is closed (Tornado's header and idle timeout)."""
+BODY_TIMEOUT = 30.0
+"""[s] the longest a request body may take to arrive."""
+MAX_HEADER_SIZE = 64 * 1024
+"""[bytes] of a request's header."""
+MAX_CONNECTIONS = 128
+"""Open connections at once; a connection past it is closed as it arrives (the page needs a few)."""
 """Seconds between two checks of the deadlines."""
 
 
@@ -110,6 +122,8 @@ class State:
     pending: tuple[Any, ...] | None = None
     scheduled: bool = False
     allowed_hosts: frozenset[str] = LOOPBACK_NAMES
+    maps_running: int = 0
+    map_pool: ThreadPoolExecutor = field(default_factory=lambda: ThreadPoolExecutor(MAX_MAPS, thread_name_prefix="parastiff-map"))
 
     def request_drawing(self, cfg: Any, result: Any, ellipsoids: dict[str, Any], show: dict[str, bool]) -> None:
         """Draw after the current answer is sent; of several requests in between, only the last is drawn."""
@@ -129,6 +143,11 @@ class State:
                 sys.stderr.write(f"parastiff: warning: the scene was not drawn: {exc}\n")
 
 
+def encoded(payload: Any) -> str:
+    """``payload`` as strict JSON text (a number that does not exist is null)."""
+    return json.dumps(strict(payload), allow_nan=False, separators=(",", ":"))
+
+
 class ApiHandler(tornado.web.RequestHandler):
     """Base of the API's handlers: JSON answers, one-line errors, never a traceback."""
 
@@ -144,7 +163,7 @@ class ApiHandler(tornado.web.RequestHandler):
         """Write ``payload`` as strict JSON with ``status``."""
         self.set_status(status)
         self.set_header("Content-Type", "application/json; charset=utf-8")
-        self.finish(json.dumps(strict(payload), allow_nan=False, separators=(",", ":")))
+        self.finish(encoded(payload))
 
     def checked(self) -> Request:
         """The request body, checked (:func:`~parastiff.inspector.requests.parse_body`)."""
@@ -154,6 +173,13 @@ class ApiHandler(tornado.web.RequestHandler):
         """Run ``action``, answering each kind of fault with its status and one line."""
         try:
             action()
+        except Exception as exc:  # noqa: BLE001 - the kinds below are answered, any other is raised again
+            self.answer_fault(exc)
+
+    def answer_fault(self, exc: Exception) -> None:
+        """Answer a fault of the analysis with its status and one line; raise any other again."""
+        try:
+            raise exc
         except BadRequest as exc:
             self.answer({"error": str(exc)}, 400)
         except PoseRefused as exc:
@@ -213,11 +239,30 @@ class InspectHandler(ApiHandler):
 
 
 class MapHandler(ApiHandler):
-    """POST /api/map."""
+    """POST /api/map: checked and placed on the I/O loop, computed on a thread of :attr:`State.map_pool`."""
 
-    def post(self) -> None:
-        """The VWI over a plane."""
-        self.guarded(lambda: self.answer(self.state.inspector.map(self.checked())))
+    async def post(self) -> None:
+        """The VWI over a plane; 503 while :data:`MAX_MAPS` maps are being computed."""
+        plan: list[Callable[[], dict[str, Any]]] = []
+        self.guarded(lambda: plan.append(self.state.inspector.map_plan(self.checked())))
+        if not plan:
+            return
+        state = self.state
+        if state.maps_running >= MAX_MAPS:
+            self.set_header("Retry-After", "1")
+            self.answer({"error": f"{MAX_MAPS} maps are being computed; ask again when one is done"}, 503)
+            return
+        state.maps_running += 1
+        compute = plan[0]
+        try:  # the map and its JSON (a 401 x 401 map is 160 000 numbers) off the loop
+            body = await asyncio.get_running_loop().run_in_executor(state.map_pool, lambda: encoded(compute()))
+        except Exception as exc:  # noqa: BLE001 - answered by kind, as on the loop
+            self.answer_fault(exc)
+            return
+        finally:
+            state.maps_running -= 1
+        self.set_header("Content-Type", "application/json; charset=utf-8")
+        self.finish(body)
 
 
 class ModeHandler(ApiHandler):
@@ -325,6 +370,17 @@ class SceneSocket(tornado.websocket.WebSocketHandler):
         live = self.state.liveness
         live.sockets = max(0, live.sockets - 1)
         live.last_socket_closed = time.monotonic()
+
+
+class CappedHTTPServer(tornado.httpserver.HTTPServer):
+    """Tornado's server, closing a connection that arrives while :data:`MAX_CONNECTIONS` are open."""
+
+    def handle_stream(self, stream: tornado.iostream.IOStream, address: tuple[Any, ...]) -> None:
+        """Serve the connection, or close it at once past the cap."""
+        if len(self._connections) >= MAX_CONNECTIONS:
+            stream.close()
+            return
+        super().handle_stream(stream, address)
 
 
 def make_application(state: State) -> tornado.web.Application:
@@ -435,7 +491,13 @@ async def _run(
     with contextlib.suppress(NotImplementedError, RuntimeError, ValueError):  # not the main thread, or no signals here
         loop.add_signal_handler(signal.SIGINT, stop, "interrupted")
         loop.add_signal_handler(signal.SIGTERM, stop, "terminated")
-    server = tornado.httpserver.HTTPServer(make_application(state), max_body_size=1024 * 1024)
+    server = CappedHTTPServer(
+        make_application(state),
+        max_body_size=1024 * 1024,
+        idle_connection_timeout=IDLE_TIMEOUT,
+        body_timeout=BODY_TIMEOUT,
+        max_header_size=MAX_HEADER_SIZE,
+    )
     server.add_sockets(sockets)
     url = page_url(host, sockets[0].getsockname()[1], pose, wrench)
     announce(f"open {url}  (Meshcat server pid {state.session.process.pid} on 127.0.0.1; Ctrl-C stops both)")
@@ -467,3 +529,4 @@ async def _run(
         for sig in (signal.SIGINT, signal.SIGTERM):
             with contextlib.suppress(NotImplementedError, RuntimeError, ValueError):
                 loop.remove_signal_handler(sig)
+        state.map_pool.shutdown(wait=False, cancel_futures=True)

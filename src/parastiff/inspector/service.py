@@ -22,6 +22,7 @@ the page shows (the message, the limb to blame).
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -192,11 +193,20 @@ class Inspector:
 
     def map(self, request: Request) -> dict[str, Any]:
         """The VWI over the request's plane through its pose (ranges: the request's, else the sliders')."""
+        return self.map_plan(request)()
+
+    def map_plan(self, request: Request) -> Callable[[], dict[str, Any]]:
+        """Check a map request and place its plane (quick; Pinocchio, on the caller's thread); return the map's computation.
+
+        The computation reads only the mechanism's plain-array record (the batched path,
+        no Pinocchio), so a server may run it on another thread.
+        """
         if request.plane is None:
             raise BadRequest(f"a map needs a plane; planes: {', '.join(PLANES)}")
-        u_name, v_name = PLANES[request.plane]
+        plane = request.plane
+        u_name, v_name = PLANES[plane]
         if u_name not in self.free or v_name not in self.free:
-            raise BadRequest(f"plane {request.plane} is not free for {self.name}; its free coordinates are {', '.join(self.free)}")
+            raise BadRequest(f"plane {plane} is not free for {self.name}; its free coordinates are {', '.join(self.free)}")
         cfg, result = self.configuration(request)  # the plane passes through a pose the mechanism takes
         pose = cfg.pose.as_vector()
         wrench = result.wrench
@@ -208,23 +218,27 @@ class Inspector:
                     bounds[k : k + 2] = [bounds[k] - 1e-3, bounds[k] + 1e-3]
         else:
             bounds = list(request.range)
-        started = time.perf_counter()
-        m = vwi_map(self.mechanism, request.plane, bounds, request.steps, wrench, fixed=pose)
-        elapsed = time.perf_counter() - started
-        finite = np.isfinite(m.vwi)
-        return {
-            "model": self.name,
-            "plane": m.plane,
-            "u_name": m.u_name,
-            "v_name": m.v_name,
-            "u": m.u.tolist(),
-            "v": m.v.tolist(),
-            "fixed": m.fixed.tolist(),
-            "wrench": m.wrench.tolist(),
-            "vwi": np.where(finite, m.vwi, np.nan).tolist(),
-            "pose_status": m.status.tolist(),
-            "vwi_range": [float(m.vwi[finite].min()), float(m.vwi[finite].max())] if finite.any() else None,
-            "reachable_fraction": m.reachable_fraction,
-            "seconds": elapsed,
-            "units": m.units(),
-        }
+
+        def compute() -> dict[str, Any]:
+            started = time.perf_counter()
+            m = vwi_map(self.mechanism, plane, bounds, request.steps, wrench, fixed=pose)
+            elapsed = time.perf_counter() - started
+            finite = np.isfinite(m.vwi)
+            return {
+                "model": self.name,
+                "plane": m.plane,
+                "u_name": m.u_name,
+                "v_name": m.v_name,
+                "u": m.u.tolist(),
+                "v": m.v.tolist(),
+                "fixed": m.fixed.tolist(),
+                "wrench": m.wrench.tolist(),
+                "vwi": np.where(finite, m.vwi, np.nan).tolist(),
+                "pose_status": m.status.tolist(),
+                "vwi_range": [float(m.vwi[finite].min()), float(m.vwi[finite].max())] if finite.any() else None,
+                "reachable_fraction": m.reachable_fraction,
+                "seconds": elapsed,
+                "units": m.units(),
+            }
+
+        return compute

@@ -18,6 +18,7 @@ for bit.
 
 from __future__ import annotations
 
+import contextlib
 import threading
 import time
 from collections.abc import Callable, Sequence
@@ -26,7 +27,7 @@ from typing import Any
 import numpy as np
 
 from ..batch import BatchGeometry
-from ..errors import ClusterError, OptionalDependencyError
+from ..errors import ClusterError, OptionalDependencyError, ParastiffError
 from .grid import WorkspaceGrid
 from .tasks import ChunkStats, SweepTask, chunk_stats
 
@@ -38,6 +39,8 @@ CONNECT_GRACE = 5.0
 """Seconds beyond ``CONNECT_TIMEOUT`` after which a connection attempt that has not returned is given up [s]."""
 NO_WORKER_TIMEOUT = 30.0
 """Seconds with no worker in the cluster (or the scheduler unreachable) before the sweep fails [s]."""
+CLIENT_GONE = frozenset({"closing", "closed", "failed"})
+"""``distributed.Client.status`` values of a client that lost its scheduler for good (it retries for its reconnect timeout first)."""
 TASK_RETRIES = 2
 """Dask's reruns of a task that raised (``client.submit(..., retries=)``)."""
 RESUBMISSIONS = 5
@@ -138,14 +141,14 @@ class _Runner:
         """Worker threads in the cluster now (0 when the scheduler cannot be asked)."""
         try:
             return sum(self.client.nthreads().values())
-        except (OSError, TimeoutError):
+        except Exception:  # noqa: BLE001 - a client whose scheduler is gone fails in several ways (OSError, AttributeError on None)
             return 0
 
     def workers(self) -> int | None:
         """Number of workers the scheduler knows, None when it cannot be asked."""
         try:
             return len(self.client.nthreads())
-        except (OSError, TimeoutError):  # CommClosedError is an OSError
+        except Exception:  # noqa: BLE001 - CommClosedError is an OSError; a lost scheduler can also leave None where info was
             return None
 
     def wait(self) -> set[Any]:
@@ -183,38 +186,63 @@ def run_tasks(
     own = not isinstance(scheduler, distributed.Client)
     client: Any = connect(scheduler) if own else scheduler
     try:
-        runner = _Runner(client, geometries, grid, wrench, backend)
-        window = IN_FLIGHT_PER_THREAD * max(runner.threads(), 1)
-        results: list[ChunkStats | None] = [None] * len(tasks)
-        queued = iter(range(len(tasks)))
-        done = poses_done = 0
-        last_worker = time.monotonic()
-        while done < len(tasks):
-            while len(runner.in_flight) < window and (index := next(queued, None)) is not None:
-                runner.submit(index, tasks[index])
-            finished = runner.wait()
-            for future in finished:
-                index = runner.in_flight.pop(future)
-                stats = runner.result(future, index, tasks[index])
-                if stats is not None:
-                    results[index] = stats
-                    done += 1
-                    poses_done += tasks[index].size
-                    if progress is not None:
-                        progress(poses_done, total)
-            workers = None if finished else runner.workers()
-            if finished or workers:
-                last_worker = time.monotonic()
-            elif time.monotonic() - last_worker > NO_WORKER_TIMEOUT:
-                fault = "no Dask worker left" if workers == 0 else "lost the connection to the Dask scheduler"
-                raise ClusterError(
-                    f"{fault} at {runner.address} for {NO_WORKER_TIMEOUT:g} s ({len(tasks) - done} of {len(tasks)} sweep tasks unfinished)"
-                )
-        parts: dict[int, list[ChunkStats]] = {k: [] for k in range(len(geometries))}
-        for task, stats in zip(tasks, results, strict=True):
-            assert stats is not None
-            parts[task.design].append(stats)
-        return parts
+        return _run_all(client, geometries, grid, tasks, wrench, backend, progress, total)
+    except ParastiffError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - the cluster failed under the client (a scheduler killed mid-sweep): one line
+        address = str(getattr(getattr(client, "scheduler", None), "address", "its address"))
+        raise ClusterError(f"the Dask cluster at {address} failed during the sweep: {type(exc).__name__}: {_first_line(exc)}") from None
     finally:
         if own:
-            client.close()
+            with contextlib.suppress(Exception):  # closing a client whose scheduler is gone may fail too
+                client.close()
+
+
+def _run_all(
+    client: Any,
+    geometries: Sequence[BatchGeometry],
+    grid: WorkspaceGrid,
+    tasks: Sequence[SweepTask],
+    wrench: np.ndarray,
+    backend: str,
+    progress: Callable[[int, int], Any] | None,
+    total: int,
+) -> dict[int, list[ChunkStats]]:
+    """:func:`run_tasks` on a connected client."""
+    runner = _Runner(client, geometries, grid, wrench, backend)
+    window = IN_FLIGHT_PER_THREAD * max(runner.threads(), 1)
+    results: list[ChunkStats | None] = [None] * len(tasks)
+    queued = iter(range(len(tasks)))
+    done = poses_done = 0
+    last_worker = time.monotonic()
+    while done < len(tasks):
+        while len(runner.in_flight) < window and (index := next(queued, None)) is not None:
+            runner.submit(index, tasks[index])
+        finished = runner.wait()
+        for future in finished:
+            index = runner.in_flight.pop(future)
+            stats = runner.result(future, index, tasks[index])
+            if stats is not None:
+                results[index] = stats
+                done += 1
+                poses_done += tasks[index].size
+                if progress is not None:
+                    progress(poses_done, total)
+        if not finished and str(getattr(client, "status", "running")) in CLIENT_GONE:
+            raise ClusterError(
+                f"lost the connection to the Dask scheduler at {runner.address}: the client gave up reconnecting "
+                f"({len(tasks) - done} of {len(tasks)} sweep tasks unfinished)"
+            )
+        workers = None if finished else runner.workers()
+        if finished or workers:
+            last_worker = time.monotonic()
+        elif time.monotonic() - last_worker > NO_WORKER_TIMEOUT:
+            fault = "no Dask worker left" if workers == 0 else "lost the connection to the Dask scheduler"
+            raise ClusterError(
+                f"{fault} at {runner.address} for {NO_WORKER_TIMEOUT:g} s ({len(tasks) - done} of {len(tasks)} sweep tasks unfinished)"
+            )
+    parts: dict[int, list[ChunkStats]] = {k: [] for k in range(len(geometries))}
+    for task, stats in zip(tasks, results, strict=True):
+        assert stats is not None
+        parts[task.design].append(stats)
+    return parts

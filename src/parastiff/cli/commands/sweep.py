@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import logging
 import re
 import sys
 from typing import TYPE_CHECKING, Any
@@ -140,6 +141,8 @@ def run(args: argparse.Namespace) -> int:
     grid = WorkspaceGrid.product(axes, _fixed_pose(model, pose_text, pose_option))
     designs = design_grid(params) if params else [{}]
     bar = ProgressBar("sweep ") if sys.stderr.isatty() else None
+    if scheduler is not None:  # Dask logs its reconnect attempts with tracebacks; the sweep's one line says what happened
+        logging.getLogger("distributed").setLevel(logging.CRITICAL)
     try:
         results = sweep_designs(designs, grid, wrench, base_model=model, scheduler=scheduler, chunk_size=args.chunk, progress=bar)
     except ParastiffError:
