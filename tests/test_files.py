@@ -397,3 +397,49 @@ def test_files_module_uses_only_the_standard_library():
     assert imported <= set(sys.stdlib_module_names), imported - set(sys.stdlib_module_names)
     relative = {node.module for node in ast.walk(tree) if isinstance(node, ast.ImportFrom) and node.level > 0}
     assert relative == {"errors"}
+
+
+def test_a_temporary_file_of_a_process_that_is_gone_is_removed_on_the_next_write(tmp_path):
+    import subprocess
+    import sys
+
+    target = tmp_path / "map.npz"
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True, check=True)
+    gone = tmp_path / f".map.npz.{int(dead.stdout)}.0badcafe.tmp"  # left by a writer killed with SIGKILL
+    alive = tmp_path / f".map.npz.{os.getppid()}.0badbeef.tmp"  # a writer still running: left alone
+    other = tmp_path / f".other.npz.{int(dead.stdout)}.0badcafe.tmp"  # another target's: not this write's business
+    old_form = tmp_path / ".map.npz.deadbeef.tmp"  # the previous release's form, without a process id
+    for path in (gone, alive, other, old_form):
+        path.write_bytes(b"partial")
+    os.utime(old_form, (0, 0))  # far older than an hour
+    write_bytes(target, b"new")
+    assert target.read_bytes() == b"new"
+    assert not gone.exists() and not old_form.exists()
+    assert alive.exists() and other.exists()
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".map.npz.")] == [alive.name]
+
+
+def test_an_interrupt_during_the_commit_of_a_set_comes_after_the_whole_set(tmp_path, monkeypatch):
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        pytest.skip("signals are held only in the main thread")
+    paths = [tmp_path / f"out.{suffix}" for suffix in ("npz", "csv", "png")]
+    for path in paths:
+        path.write_text("old")
+    real_replace = os.replace
+    sent = []
+
+    def replace_after_an_interrupt(source, target):  # SIGINT arrives between the first and the second move
+        if len(sent) == 1:
+            os.kill(os.getpid(), signal.SIGINT)
+        sent.append(target)
+        real_replace(source, target)
+
+    monkeypatch.setattr(files.os, "replace", replace_after_an_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        files.write_together({path: "new" for path in paths})
+    assert len(sent) == 3  # every move ran before the interrupt was delivered
+    assert [path.read_text() for path in paths] == ["new", "new", "new"]
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]

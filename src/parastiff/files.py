@@ -18,7 +18,14 @@ files, :func:`write_together`. The rules:
   operating-system error is an :class:`~parastiff.errors.OutputFileError` with a
   one-line message naming the path; :func:`make_folder` creates an output folder
   for the callers whose argument is a folder.
-- The temporary file is removed on any error, KeyboardInterrupt included.
+- The temporary file is removed on any error, KeyboardInterrupt included. Its name
+  carries the writer's process id (``.NAME.PID.XXXXXXXX.tmp``); a temporary file of a
+  process that no longer runs (one killed with SIGKILL) is removed the next time its
+  target is written.
+- Several files are committed together: SIGINT, SIGTERM and SIGHUP are held while their
+  temporary files are moved onto their targets (a few milliseconds) and delivered after,
+  so an interrupt leaves the whole old set or the whole new one. SIGKILL cannot be held;
+  after one in that window, the files that are new are those whose temporary file is gone.
 
 A replaced file is a new inode: hard links to the old file keep the old content,
 and its owner becomes the writing user. Standard library only.
@@ -26,11 +33,16 @@ and its owner becomes the writing user. Standard library only.
 
 from __future__ import annotations
 
+import contextlib
 import errno
 import os
+import re
 import secrets
+import signal
 import stat
-from collections.abc import Iterable, Mapping
+import threading
+import time
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -173,8 +185,9 @@ def _stage(target: _Target, data: bytes) -> _Staged:
     folder, name = os.path.split(target.real)
     flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_NOFOLLOW", 0)
     try:
+        _remove_stale(folder or ".", name)
         for _ in range(100):
-            candidate = os.path.join(folder, f".{name}.{secrets.token_hex(4)}.tmp")
+            candidate = os.path.join(folder, f".{name}.{os.getpid()}.{secrets.token_hex(4)}.tmp")
             try:
                 fd = os.open(candidate, flags, NEW_FILE_MODE)
             except FileExistsError:
@@ -201,8 +214,68 @@ def _stage(target: _Target, data: bytes) -> _Staged:
     return staged
 
 
+OLD_TEMPORARY_AGE = 3600.0
+"""[s] age past which a temporary file of the previous release's form (no process id) is stale."""
+HELD_SIGNALS = tuple(getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name))
+
+
+def _remove_stale(folder: str, name: str) -> None:
+    """Remove this target's temporary files left by processes that no longer run (best effort)."""
+    pattern = re.compile(rf"^\.{re.escape(name)}\.(?:(\d+)\.)?[0-9a-f]{{8}}\.tmp$")
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return
+    now = time.time()
+    for entry in entries:
+        match = pattern.match(entry.name)
+        if match is None:
+            continue
+        with contextlib.suppress(OSError):
+            if not entry.is_file(follow_symlinks=False):
+                continue
+            pid = match.group(1)
+            stale = _gone(int(pid)) if pid is not None else now - entry.stat(follow_symlinks=False).st_mtime > OLD_TEMPORARY_AGE
+            if stale:
+                os.unlink(entry.path)
+
+
+def _gone(pid: int) -> bool:
+    """True when no process ``pid`` runs (a process of another user counts as running)."""
+    if pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return True
+    except OSError:
+        return False
+    return False
+
+
+@contextlib.contextmanager
+def _signals_held() -> Iterator[None]:
+    """Hold SIGINT, SIGTERM and SIGHUP for the duration (main thread, POSIX); they are delivered on the way out."""
+    if not hasattr(signal, "pthread_sigmask") or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, HELD_SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+
+
 def _commit(staged: list[_Staged]) -> None:
-    """Move every temporary file onto its target, in order; report a mixed set."""
+    """Move every temporary file onto its target, in order, with the interrupting signals held; report a mixed set."""
+    with _signals_held():
+        _move_all(staged)
+    for folder in dict.fromkeys(os.path.dirname(item.target.real) for item in staged):
+        _sync_folder(folder)
+
+
+def _move_all(staged: list[_Staged]) -> None:
+    """The moves of :func:`_commit`."""
     for done, item in enumerate(staged):
         target = item.target
         try:
@@ -221,8 +294,6 @@ def _commit(staged: list[_Staged]) -> None:
                 not_replaced=[str(p) for p in not_replaced],
             ) from None
         item.temporary = None
-    for folder in dict.fromkeys(os.path.dirname(item.target.real) for item in staged):
-        _sync_folder(folder)
 
 
 def _recheck(target: _Target) -> None:
