@@ -2,6 +2,7 @@
 
     python scripts/fuzz.py --cases 4000 --seed 1            # the full run
     python scripts/fuzz.py --cases 200 --seed 7 --keep DIR  # keep the failing cases in DIR
+    python scripts/fuzz.py --http 400 --seed 1              # the inspector over HTTP (scripts/fuzz_http.py)
 
 The corpus starts from the built-in models (``models/*.urdf``, with their extension
 elements) and from a few of them split into a bare URDF and a TOML sidecar. Each
@@ -660,7 +661,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--cli", type=int, default=None, help="cases also run through the command line (default cases/20)")
     parser.add_argument("--keep", type=Path, default=None, help="copy the failing cases into this folder")
     parser.add_argument("--kind", action="append", choices=sorted(KINDS), help="only these mutation kinds (repeatable)")
+    parser.add_argument("--http", type=int, default=None, metavar="N", help="fuzz the inspector over HTTP with N requests instead")
     args = parser.parse_args(argv)
+    if args.http is not None:
+        from fuzz_http import run_http  # beside this script
+
+        return run_http(args.http, args.seed)
     cli_cases = args.cli if args.cli is not None else max(1, args.cases // 20)
     started = time.monotonic()
     with tempfile.TemporaryDirectory(prefix="parastiff-fuzz-") as tmp:

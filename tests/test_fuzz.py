@@ -135,3 +135,19 @@ def test_quoted_cuts_and_keeps_one_line():
     assert quoted("x" * 100, 10) == '"xxxxxxxxxx..." (100 characters)'
     assert quoted([1.0, float("nan"), True]) == "[1.0, nan, true]"
     assert quoted("leg1", 40, "'") == "'leg1'"
+
+
+@pytest.mark.slow  # an inspector process and 300 hostile requests
+def test_three_hundred_hostile_http_requests_get_answers_and_the_inspector_lives():
+    # scripts/fuzz.py --http: malformed bodies, huge numbers, foreign Host/Origin, odd paths and methods,
+    # oversized headers and bodies, slow clients; no 500, every error body one line of JSON, alive after.
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "fuzz.py"), "--http", "300", "--seed", "3"],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
+    assert "http: 300 requests, seed 3, 0 misbehaved, server alive" in done.stdout, done.stdout + done.stderr[-2000:]
+    assert done.returncode == 0
