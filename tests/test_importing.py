@@ -59,8 +59,10 @@ def sidecar_from(text: str, platform: str = 'link = "platform"', keep_xyz2: bool
         if keep_xyz2:
             lines.append(f"xyz2 = [{xyz2.replace(' ', ', ')}]")
         lines.append("")
-    for closure, limb in re.findall(r'<limb closure="([^"]+)" name="([^"]+)"', text):
-        lines += ["[[limb]]", f'name = "{limb}"', f'closure = "{closure}"', "young = 2.1e11", "shear = 8.0e10", "diameter = 0.06", ""]
+    for attributes in re.findall(r"<limb ([^>]*)>", text):
+        fields = dict(re.findall(r'(\w+)="([^"]*)"', attributes))
+        lines += ["[[limb]]", f'name = "{fields["name"]}"', f'closure = "{fields["closure"]}"', "young = 2.1e11", "shear = 8.0e10"]
+        lines += ["diameter = 0.06", *(f'{key} = "{fields[key]}"' for key in ("base_cone", "platform_cone") if key in fields), ""]
     return "\n".join(lines)
 
 
@@ -126,11 +128,8 @@ def test_continuous_joints_and_foreign_tags_change_nothing(ups_text, ups_k):
 
 # 6. urdfdom's strictness: repaired with one warning, or one error that names the element; no C++ output.
 def test_what_urdfdom_refuses_and_stiffness_does_not_use_is_filled_in(ups_text):
-    text = ups_text.replace(
-        '<limit effort="1e5" lower="-3.141592653589793" upper="3.141592653589793" velocity="10"/>',
-        '<limit lower="-3.141592653589793" upper="3.141592653589793"/>',
-        1,
-    )
+    text, dropped = re.subn(r'<limit effort="1e5" (lower="[^"]+" upper="[^"]+") velocity="10"/>', r"<limit \1/>", ups_text, count=1)
+    assert dropped == 1
     text = text.replace(
         '<link name="leg1_rod">', '<link name="leg1_rod"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1"/></inertial>', 1
     )

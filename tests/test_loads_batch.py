@@ -133,6 +133,7 @@ def _split_first_leg(loaded: LoadedGeometry) -> LoadedGeometry:
         fixed_length=twice(g.fixed_length),
         segment_floor=None if g.segment_floor is None else twice(g.segment_floor),
         limb_names=(*g.limb_names, "split") if g.limb_names else (),
+        joint_ranges=None,  # the poses are near home: within every joint's range
     )
     return dataclasses.replace(
         loaded,

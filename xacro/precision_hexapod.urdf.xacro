@@ -35,6 +35,12 @@
   <xacro:arg name="flexure_shear" default="13 N/um"/>
   <xacro:arg name="flexure_bending" default="5 Nm/rad"/>
   <xacro:arg name="flexure_torsion" default="260 Nm/rad"/>
+  <!-- Joint ranges [deg], "" unlimited: joint_range the +- limits of each U joint's revolutes,
+       base_cone and platform_cone the angular range of each base and platform joint about
+       the leg's direction at home. -->
+  <xacro:arg name="joint_range" default=""/>
+  <xacro:arg name="base_cone" default=""/>
+  <xacro:arg name="platform_cone" default=""/>
 
   <xacro:include filename="macros/bodies.xacro"/>
   <xacro:include filename="macros/limb.xacro"/>
@@ -56,5 +62,6 @@
       base_radius="$(arg base_radius)" platform_radius="$(arg platform_radius)"
       base_beta0="$(arg base_beta0)" platform_beta0="$(arg platform_beta0)" phase="0"
       height="$(arg height)" min_length="$(arg min_length)" max_length="$(arg max_length)"
-      diameter="$(arg diameter)" young="2.1e11" shear="8.0e10" layout="floating" components="precision_strut"/>
+      diameter="$(arg diameter)" young="2.1e11" shear="8.0e10" layout="floating" components="precision_strut"
+      joint_range="$(arg joint_range)" base_cone="$(arg base_cone)" platform_cone="$(arg platform_cone)"/>
 </robot>

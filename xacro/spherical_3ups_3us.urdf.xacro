@@ -17,6 +17,12 @@
   <xacro:arg name="diameter" default="0.04"/>
   <xacro:arg name="young" default="2.1e11"/>
   <xacro:arg name="shear" default="8.0e10"/>
+  <!-- Joint ranges [deg], "" unlimited: joint_range the +- limits of each U joint's revolutes,
+       base_cone and platform_cone the angular range of each base and platform joint about
+       the leg's direction at home. -->
+  <xacro:arg name="joint_range" default=""/>
+  <xacro:arg name="base_cone" default=""/>
+  <xacro:arg name="platform_cone" default=""/>
 
   <xacro:include filename="macros/bodies.xacro"/>
   <xacro:include filename="macros/limb.xacro"/>
@@ -37,12 +43,14 @@
     <xacro:parastiff_limb name="us${k + 1}" type="US"
         ax="${rus * cos(a_us)}" ay="${rus * sin(a_us)}" az="0" bx="0" by="0" bz="0"
         px="0" py="0" pz="${h}" min_length="$(arg min_length)" max_length="$(arg max_length)"
-        diameter="$(arg diameter)" young="$(arg young)" shear="$(arg shear)"/>
+        diameter="$(arg diameter)" young="$(arg young)" shear="$(arg shear)"
+        joint_range="$(arg joint_range)" base_cone="$(arg base_cone)" platform_cone="$(arg platform_cone)"/>
     <xacro:parastiff_limb name="ups${k + 1}" type="UPS"
         ax="${rups * cos(a_ups)}" ay="${rups * sin(a_ups)}" az="0"
         bx="${rp * cos(b_ups)}" by="${rp * sin(b_ups)}" bz="0"
         px="0" py="0" pz="${h}" min_length="$(arg min_length)" max_length="$(arg max_length)"
-        diameter="$(arg diameter)" young="$(arg young)" shear="$(arg shear)"/>
+        diameter="$(arg diameter)" young="$(arg young)" shear="$(arg shear)"
+        joint_range="$(arg joint_range)" base_cone="$(arg base_cone)" platform_cone="$(arg platform_cone)"/>
   </xacro:macro>
   <xacro:spherical_pair k="0"/>
   <xacro:spherical_pair k="1"/>

@@ -139,6 +139,7 @@ MOVED_MODULES = {
     "parastiff.xacro_expand": "parastiff.model.xacro_expand",
     "parastiff.package_paths": "parastiff.model.package_paths",
     "parastiff.native_output": "parastiff.model.native_output",
+    "parastiff.kinematics.inverse_geometry": "parastiff.batch.two_axis",
 }
 """The module paths of the previous release and where each module is now; the old path works for one release."""
 

@@ -15,11 +15,15 @@
        leg's components in series, <segment>, <spring> and <joint> elements
        (docs/model-format.md), in place of the uniform rod of diameter, young and
        shear (which then only size the drawn tube and rod); it may read the
-       property leg_name (this limb's name). -->
+       property leg_name (this limb's name). joint_range [deg]: the URDF limits
+       (+-joint_range) of a U joint's two revolutes; base_cone, platform_cone [deg]: the
+       angular range of the joint at that end, written on the <limb> element (a cone
+       about the leg's direction at home); each '' (the default) leaves it unlimited. -->
   <xacro:macro name="parastiff_limb"
                params="name type ax ay az bx by bz px py pz
                        min_length max_length diameter young shear
-                       base_link:=base platform_link:=platform carrier:=false components:=''">
+                       base_link:=base platform_link:=platform carrier:=false components:=''
+                       joint_range:='' base_cone:='' platform_cone:=''">
     <xacro:property name="dx" value="${px + bx - ax}"/>
     <xacro:property name="dy" value="${py + by - ay}"/>
     <xacro:property name="dz" value="${pz + bz - az}"/>
@@ -47,10 +51,10 @@
     </xacro:if>
     <xacro:unless value="${type == 'SPS'}">
       <xacro:parastiff_revolute name="${name}_u1" parent="${base_link}" child="${name}_u_cross"
-                                xyz="${ax} ${ay} ${az}" rpy="0 ${pitch} ${yaw}" axis="1 0 0"/>
+                                xyz="${ax} ${ay} ${az}" rpy="0 ${pitch} ${yaw}" axis="1 0 0" limit_deg="${joint_range}"/>
       <link name="${name}_u_cross"/>
       <xacro:parastiff_revolute name="${name}_u2" parent="${name}_u_cross"
-                                child="${name}_tube" xyz="0 0 0" rpy="0 0 0" axis="0 1 0"/>
+                                child="${name}_tube" xyz="0 0 0" rpy="0 0 0" axis="0 1 0" limit_deg="${joint_range}"/>
     </xacro:unless>
 
     <!-- Tube: the lower half of the limb, attached to the base joint. -->
@@ -130,6 +134,8 @@
         <origin xyz="${-bx} ${-by} ${-bz}" rpy="0 0 0"/>
       </joint>
       <limb name="${name}" carries_platform="true">
+        <xacro:attribute name="base_cone" value="${'180 deg' if base_cone == '' else str(base_cone) + ' deg'}"/>
+        <xacro:attribute name="platform_cone" value="${'180 deg' if platform_cone == '' else str(platform_cone) + ' deg'}"/>
         <xacro:parastiff_leg_data name="${name}" components="${components}" diameter="${diameter}" young="${young}" shear="${shear}"/>
       </limb>
     </xacro:if>
@@ -139,6 +145,8 @@
         <link2 link="${platform_link}" xyz="${bx} ${by} ${bz}"/>
       </loop_closure>
       <limb name="${name}" closure="${name}_s">
+        <xacro:attribute name="base_cone" value="${'180 deg' if base_cone == '' else str(base_cone) + ' deg'}"/>
+        <xacro:attribute name="platform_cone" value="${'180 deg' if platform_cone == '' else str(platform_cone) + ' deg'}"/>
         <xacro:parastiff_leg_data name="${name}" components="${components}" diameter="${diameter}" young="${young}" shear="${shear}"/>
       </limb>
     </xacro:unless>
@@ -159,13 +167,14 @@
 
   <!-- A revolute joint with limits wide enough for any pose of interest
        (URDF 'continuous' would load into Pinocchio with two coordinates). -->
-  <xacro:macro name="parastiff_revolute" params="name parent child xyz rpy axis">
+  <xacro:macro name="parastiff_revolute" params="name parent child xyz rpy axis limit_deg:=''">
+    <xacro:property name="half" value="${pi if limit_deg == '' else radians(float(limit_deg))}"/>
     <joint name="${name}" type="revolute">
       <parent link="${parent}"/>
       <child link="${child}"/>
       <origin xyz="${xyz}" rpy="${rpy}"/>
       <axis xyz="${axis}"/>
-      <limit lower="${-pi}" upper="${pi}" effort="1e5" velocity="10"/>
+      <limit lower="${-half}" upper="${half}" effort="1e5" velocity="10"/>
     </joint>
   </xacro:macro>
 </robot>

@@ -14,8 +14,10 @@ from .closure import solve_free_coordinates
 from .geometry import BatchGeometry
 from .inputs import callback, coordinate_names, flag, positive_int, positive_real, real_array, real_vector
 from .inputs import name as choose
+from .joint_ranges import outside
 from .kernels import numba_backend
 from .kernels.numpy_reference import evaluate_numpy
+from .kernels.rotations import rpy_matrices
 from .kernels.status import NONFINITE, OK, UNDECIDED, UNREACHABLE
 from .memory import require_memory, required_bytes
 from .results import StiffnessBatchResult, empty_outputs
@@ -137,6 +139,8 @@ def evaluate(
             exact = evaluate_numpy(geometry, poses[undecided], wrench, want_stiffness, want_forces)
             for key, values in exact.items():
                 out[key][undecided] = values
+    if geometry.joint_ranges is not None:
+        _mark_unsolved(out, outside_joint_ranges(geometry, poses))
     out["backend"] = chosen  # type: ignore[assignment]
     return out
 
@@ -254,6 +258,26 @@ def analyze_many(
         forces=merged.get("forces"),
         backend=chosen,
     )
+
+
+JOINT_CHUNK = 65536
+"""Poses per pass of the joint-range check (its temporaries are a few arrays of N x n x 3)."""
+
+
+def outside_joint_ranges(geometry: BatchGeometry, poses: Array) -> NDArray[np.bool_]:
+    """N booleans: True where a joint of the pose leaves its angular range (:mod:`.joint_ranges`; False without ranges)."""
+    out = np.zeros(len(poses), dtype=bool)
+    ranges = geometry.joint_ranges
+    if ranges is None:
+        return out
+    for start in range(0, len(poses), JOINT_CHUNK):
+        part = poses[start : start + JOINT_CHUNK]
+        with np.errstate(all="ignore"):  # a pose that is not finite or a leg of zero length: refused already
+            rotations = rpy_matrices(part[:, 3:])
+            legs = np.einsum("pij,nj->pni", rotations, geometry.platform_points) + part[:, None, :3] - geometry.base_points
+            directions = legs / np.sqrt((legs * legs).sum(axis=2))[..., None]
+            out[start : start + JOINT_CHUNK] = outside(ranges, rotations, directions)
+    return out
 
 
 def _mark_unsolved(out: dict[str, NDArray[Any]], unsolved: NDArray[np.bool_]) -> None:

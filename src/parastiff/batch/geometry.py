@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 from ..conventions import LENGTH_TOLERANCE, MAX_CONDITION, POSE_COORDINATES
 from ..errors import warn_renamed
 from .flexure import FlexureLegs
+from .joint_ranges import JointRanges
 from .kernels.rotations import rpy_matrices, rpy_rate_matrices
 
 Array = NDArray[np.float64]
@@ -54,6 +55,8 @@ class BatchGeometry:
         max_condition: scaled condition number of K at and above which a pose is singular.
         flexure: the bending and torsion data of legs with flexure joints (:mod:`.flexure`),
             None when every limb is a two-force member.
+        joint_ranges: the joints' angular ranges (:mod:`.joint_ranges`), None when none binds:
+            a pose whose joints leave them is unreachable.
 
     """
 
@@ -73,6 +76,7 @@ class BatchGeometry:
     limb_names: tuple[str, ...] = field(default=())
     solved_by_default: tuple[str, ...] | None = field(default=None)
     flexure: FlexureLegs | None = field(default=None)
+    joint_ranges: JointRanges | None = field(default=None)
 
     @classmethod
     def from_mechanism(cls, mech: Any) -> BatchGeometry:

@@ -245,6 +245,9 @@ def extension_elements(extension: ModelExtension) -> list[Element]:
             el.set("carries_platform", "true")
         else:
             el.set("closure", str(limb.closure))
+        for cone, angle in (("base_cone", limb.base_cone), ("platform_cone", limb.platform_cone)):
+            if angle is not None:
+                el.set(cone, f"{angle:.17g}")  # rad
         el.extend(limb_elements(limb))
         out.append(el)
     out.append(Element("platform", {"link": extension.platform.link, "xyz": _format(extension.platform.point)}))

@@ -3,7 +3,7 @@
 For a limb whose base joint is a U (or an S with its spin joint left at zero) and
 whose prismatic joint slides along A->B, the two base-joint angles turn the home
 direction of A->B onto the wanted one (Paden-Kahan subproblem 2, see
-:mod:`.inverse_geometry`) and the prismatic coordinate is the change of length.
+:mod:`..batch.two_axis`) and the prismatic coordinate is the change of length.
 The platform's floating joint is set from the pose directly; in the hanging
 layout the carrier limb's tree S joint has its own closed form (:class:`TipSpheres`;
 on Python floats for a single tip, :mod:`.single_tip`).
@@ -21,8 +21,8 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from ..batch.two_axis import TwoAxisSolver
 from ..spatial import cross
-from .inverse_geometry import TwoAxisSolver
 from .single_tip import SingleTip
 
 if TYPE_CHECKING:

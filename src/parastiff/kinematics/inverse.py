@@ -11,12 +11,14 @@ not apply.
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..batch.closure import solve_leg_lengths
+from ..batch.joint_ranges import first_outside, within
 from ..conventions import CLOSURE_TOLERANCE, LENGTH_TOLERANCE, POSE_COORDINATES
 from ..errors import InconsistentPoseError, InvalidInputError, UnreachablePoseError
 from ..spatial import Pose, pose_features
@@ -59,7 +61,31 @@ def solve_at_pose(mech: Mechanism, values: Array, given: NDArray[np.bool_] | Non
     cfg = Configuration(mech, q, pose, copy=False)
     if cfg.pose_gap(targets, features) >= CLOSED_FORM_ACCEPTED:
         cfg = Configuration(mech, newton_refine(mech, q, rotation, position), pose)
+    check_joint_ranges(mech, cfg.q, rotation, legs / lengths[:, None])
     return cfg
+
+
+def check_joint_ranges(mech: Mechanism, q: Array, rotation: Array, directions: Array) -> None:
+    """Raise when a joint leaves its angular range: a cone or a base joint's limits (as the batch), then any limited revolute of a U or S.
+
+    ``directions`` are the legs' unit vectors A_i -> B_i (n x 3, base frame), ``rotation`` the platform's R.
+
+    Raises:
+        UnreachablePoseError: naming the limb, the joint and its angle.
+
+    """
+    ranges = mech.joint_ranges
+    if ranges is not None:
+        why = first_outside(ranges, rotation, directions)
+        if why is not None:
+            raise UnreachablePoseError(f"{mech.name}: {why}")
+    for limb_name, joint_name, index, low, high in mech.limited_revolutes:
+        angle = float(q[index])
+        if not bool(within(np.array(angle), np.array(low), np.array(high))):
+            raise UnreachablePoseError(
+                f"{mech.name}: limb {limb_name}'s joint {joint_name} would be at {math.degrees(angle):.4g} deg, "
+                f"outside its range [{math.degrees(low):.4g}, {math.degrees(high):.4g}] deg"
+            )
 
 
 def check_limb_lengths(mech: Mechanism, lengths: Array, full_pose_given: bool) -> None:

@@ -49,6 +49,8 @@ class Limb:
     home_length: float
     leg: LegModel
     fixed_closure: bool = False
+    base_cone: float | None = None
+    platform_cone: float | None = None
 
     @property
     def flexure(self) -> bool:

@@ -277,6 +277,8 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         home_length=0.0,
         leg=spec.leg,
         fixed_closure=fixed_end,
+        base_cone=spec.base_cone,
+        platform_cone=spec.platform_cone,
     )
     return limb, (end_joint, end_local)
 

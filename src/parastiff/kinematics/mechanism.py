@@ -13,6 +13,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..batch import BatchGeometry
+from ..batch.joint_ranges import JointRanges
 from ..conventions import LENGTH_TOLERANCE, POSE_COORDINATES
 from ..errors import InvalidInputError, ParastiffError, UnknownNameError
 from ..model import ModelExtension
@@ -28,7 +29,7 @@ from .forward import solve_forward
 from .inverse import solve_at_pose
 from .limb import Limb
 from .limb_batch import LimbBatch, RevoluteSpheres, batch_limbs, revolute_spheres, two_force_limbs
-from .record import limb_columns, mechanism_record
+from .record import joint_ranges, limb_columns, mechanism_record
 from .refine import closure_residuals
 
 if TYPE_CHECKING:
@@ -226,6 +227,28 @@ class Mechanism:
                 continue
             ranks.append(twist_rank(wrenches))
         return max(ranks, default=0)
+
+    @cached_property
+    def limited_revolutes(self) -> tuple[tuple[str, str, int, float, float], ...]:
+        """(limb, joint, q index, lower, upper [rad]) of every revolute of a U or S joint whose URDF limits bind (below pi in magnitude)."""
+        out = []
+        for limb in self.limbs:
+            for group in limb.groups:
+                if group.kind not in ("U", "S"):
+                    continue
+                for joint in group.joints:
+                    if joint.kind != "R":
+                        continue
+                    index = self.model.joints[joint.joint_id].idx_q
+                    low, high = float(self.model.lowerPositionLimit[index]), float(self.model.upperPositionLimit[index])
+                    if (low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi:  # a range of a whole turn does not bind
+                        out.append((limb.name, joint.name, int(index), low, high))
+        return tuple(out)
+
+    @cached_property
+    def joint_ranges(self) -> JointRanges | None:
+        """The joints' angular ranges (cones and the base joints' revolute limits), None when none binds; see :mod:`.record`."""
+        return joint_ranges(self)
 
     @cached_property
     def batch_geometry(self) -> BatchGeometry:

@@ -12,13 +12,14 @@ closed form read, so each array is made once.
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..batch.flexure import flexure_legs
 from ..batch.geometry import BatchGeometry, best_conditioned_coordinates
+from ..batch.joint_ranges import JointRanges
 from ..readonly import freeze, read_only
 from ..stiffness.legs import stiffness_factors
 
@@ -74,5 +75,64 @@ def mechanism_record(mech: Mechanism) -> BatchGeometry:
         segment_floor=read_only(mech.segment_floor),
         limb_names=mech.limb_names,
         flexure=flexure,
+        joint_ranges=mech.joint_ranges,
     )
     return replace(geometry, solved_by_default=best_conditioned_coordinates(geometry))
+
+
+ORTHOGONAL = 1e-9
+"""|cos| of the angles between a base joint's two axes and the leg at home below which they count as orthogonal."""
+
+
+def joint_ranges(mech: Mechanism) -> JointRanges | None:
+    """The angular ranges of ``mech``'s joints (:mod:`parastiff.batch.joint_ranges`), or None when none binds.
+
+    The base joint's two turning revolutes are the closed form's (a U joint's two axes, or
+    two of an S joint's three); a URDF limit of pi or more in magnitude does not bind.
+    """
+    model, start = mech.model, mech.closed_form
+    rotation, position = mech.home_pose.rotation, np.asarray(mech.home_pose.position, dtype=np.float64)
+    base_points, local_points, _ = mech.limb_columns
+    legs = local_points @ rotation.T + position - base_points
+    home = legs / np.linalg.norm(legs, axis=1)[:, None]
+    n = len(mech.limbs)
+    axes = np.zeros((n, 3, 3))
+    low, high = np.full((n, 2), -np.inf), np.full((n, 2), np.inf)
+    names = []
+    for i in range(n):
+        a1, a2, e = start.solver.axis1[i], start.solver.axis2[i], home[i]
+        sign = 1.0 if float(np.cross(a2, e) @ a1) >= 0.0 else -1.0
+        axes[i] = (a1, a2, sign * e)
+        pair = (int(start.q_index1[i]), int(start.q_index2[i]))
+        names.append(tuple(_joint_name(model, q) for q in pair))
+        if max(abs(float(a1 @ a2)), abs(float(a1 @ e)), abs(float(a2 @ e))) > ORTHOGONAL:
+            continue  # not a Cardan cross across the leg: the single-pose path checks its limits from q
+        for k, q in enumerate(pair):
+            lower, upper = float(model.lowerPositionLimit[q]), float(model.upperPositionLimit[q])
+            if (lower > -np.pi or upper < np.pi) and upper - lower < 2.0 * np.pi:  # a whole turn, or more, does not bind
+                low[i, k], high[i, k] = lower, upper
+    ranges = JointRanges(
+        limb_names=mech.limb_names,
+        home_directions=home,
+        home_directions_platform=home @ rotation,
+        base_cone=np.array([_binding(limb.base_cone) for limb in mech.limbs]),
+        platform_cone=np.array([_binding(limb.platform_cone) for limb in mech.limbs]),
+        axes=axes,
+        angle_low=low,
+        angle_high=high,
+        angle_names=tuple(names),  # type: ignore[arg-type]
+    )
+    return ranges if ranges.limited else None
+
+
+def _binding(cone: float | None) -> float:
+    """A cone [rad] as the ranges hold it: inf when there is none or it is the whole sphere (pi, 180 deg)."""
+    return np.inf if cone is None or cone >= np.pi else float(cone)
+
+
+def _joint_name(model: Any, q_index: int) -> str:
+    """The name of the joint whose coordinate is q[q_index]."""
+    for joint_id in range(1, model.njoints):
+        if model.joints[joint_id].idx_q == q_index:
+            return str(model.names[joint_id])
+    return f"q[{q_index}]"

@@ -8,7 +8,7 @@ arithmetic. This is the same closed form written on floats:
     M = (exp(a1 t1) exp(a2 t2))^T R R_home^T = exp(-a2 t2) exp(-a1 t1) R R_home^T,
 
 with (t1, t2) the carrier's base-joint angles, only M c3 and M u are needed:
-(f1, f2) turn c3 onto M c3 (subproblem 2, :class:`~.inverse_geometry.OneLimbSolver`) and
+(f1, f2) turn c3 onto M c3 (subproblem 2, :class:`~..batch.two_axis.OneLimbSolver`) and
 f3 = atan2(c3.(u x t), u.t) with t = exp(-c2 f2) exp(-c1 f1) M u (subproblem 1).
 Each turn of a vector about a unit axis is Rodrigues' formula,
 exp([a]x t) v = v cos t + (a x v) sin t + a (a.v)(1 - cos t).
@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .inverse_geometry import OneLimbSolver, TwoAxisSolver
+from ..batch.two_axis import OneLimbSolver, TwoAxisSolver
 
 Vec = tuple[float, float, float]
 

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..batch.analyze import as_poses, coordinates_to_solve, require_finite
+from ..batch.analyze import as_poses, coordinates_to_solve, outside_joint_ranges, require_finite
 from ..batch.closure import solve_free_coordinates
 from ..batch.geometry import BatchGeometry
 from ..batch.inputs import positive_int, real_vector
@@ -214,8 +214,11 @@ def evaluate_loaded(
             )
         if (status[start:stop] == kernel.NONFINITE).any():
             require_finite(chunk, start)
-        if converged is not None and not converged.all():
-            bad = np.flatnonzero(~converged) + start
+        unreachable = outside_joint_ranges(geometry, chunk)
+        if converged is not None:
+            unreachable |= ~converged
+        if unreachable.any():
+            bad = np.flatnonzero(unreachable) + start
             status[bad] = UNREACHABLE
             for values in (matrices, forces, factors, deflection) if stiffness else (forces, factors, deflection):
                 values[bad] = np.nan

@@ -33,6 +33,7 @@ UNITS: dict[str, dict[str, float]] = {
         "Nm/deg": 180.0 / math.pi,
         "Nmm/mrad": 1.0,
     },
+    "angle": {"rad": 1.0, "mrad": 1e-3, "deg": math.pi / 180.0},
 }
 """Dimension -> unit (written without spaces, ``u`` for micro) -> its size in SI (N/m, Pa, m, m^2, m^4, N m/rad); a stress
 (yield strength) is written as a modulus is."""

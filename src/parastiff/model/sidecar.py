@@ -68,7 +68,20 @@ from .spec import (
 TOP_KEYS = ("unit", "axis_tolerance", "assembly", "platform", "closure", "limb")
 PLATFORM_KEYS = ("link", "xyz", "create", "home_xyz", "home_rpy")
 CLOSURE_KEYS = ("name", "type", "link1", "xyz1", "rpy1", "link2", "xyz2", "rpy2")
-LIMB_KEYS = ("name", "closure", "carries_platform", "young", "shear", "yield_strength", "diameter", "area", "stiffness", "component")
+LIMB_KEYS = (
+    "name",
+    "closure",
+    "carries_platform",
+    "young",
+    "shear",
+    "yield_strength",
+    "diameter",
+    "area",
+    "stiffness",
+    "component",
+    "base_cone",
+    "platform_cone",
+)
 
 
 def read_sidecar(path: Path, platform_required: bool = True) -> ModelExtension:
@@ -208,16 +221,27 @@ def _limb(table: dict[str, Any], index: int, source: str) -> LimbSpec:
             material, section = _rod(table, source, where)
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
-    return LimbSpec(
-        name=_text(table["name"], source, f"{where} name"),
-        closure=None if closure is None else _text(closure, source, f"{where} closure"),
-        carries_platform=carries,
-        material=material,
-        section=section,
-        where=where,
-        leg=leg,  # type: ignore[arg-type]  # None: the rod of material and section
-        form=form,
-    )
+    cones = {}
+    for end in ("base_cone", "platform_cone"):
+        if end in table:
+            try:
+                cones[end] = parse_quantity(table[end], "angle", end)
+            except InvalidInputError as exc:
+                raise ModelFormatError(f"{source}: {where}: {exc}") from exc
+    try:
+        return LimbSpec(
+            name=_text(table["name"], source, f"{where} name"),
+            closure=None if closure is None else _text(closure, source, f"{where} closure"),
+            carries_platform=carries,
+            material=material,
+            section=section,
+            where=where,
+            leg=leg,  # type: ignore[arg-type]  # None: the rod of material and section
+            form=form,
+            **cones,
+        )
+    except InvalidInputError as exc:
+        raise ModelFormatError(f"{source}: {exc}") from exc
 
 
 def _rod(table: dict[str, Any], source: str, where: str) -> tuple[MaterialSpec, SectionSpec]:

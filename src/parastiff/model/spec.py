@@ -110,6 +110,9 @@ class LimbSpec:
             left out, the uniform rod of ``material`` and ``section``.
         form: how the file described it: "stiffness" (direct axial stiffness),
             "material" (material + section) or "components".
+        base_cone, platform_cone: the angular range of the joint at that end [rad], the largest
+            angle between the leg and the joint's neutral axis (the leg's direction at home);
+            None: unlimited (:mod:`parastiff.batch.joint_ranges`).
 
     """
 
@@ -121,8 +124,14 @@ class LimbSpec:
     where: str = ""
     leg: LegModel = None  # type: ignore[assignment]  # filled in by __post_init__ when left out
     form: str = "material"
+    base_cone: float | None = None
+    platform_cone: float | None = None
 
     def __post_init__(self) -> None:
+        for end in ("base_cone", "platform_cone"):
+            value = getattr(self, end)
+            if value is not None and not 0.0 < value <= math.pi:
+                raise InvalidInputError(f"{self.label}: {end} must be an angle in (0, 180] deg, got {value:.6g} rad")
         if self.leg is None:
             if self.material is None or self.section is None:
                 raise InvalidInputError(f"{self.label}: give a leg model, or a material and a section")

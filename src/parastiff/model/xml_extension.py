@@ -271,16 +271,28 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
             material, section = _rod(el, source, where)
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
-    return LimbSpec(
-        name=name,
-        closure=closure,
-        carries_platform=carries == "true",
-        material=material,
-        section=section,
-        where=where,
-        leg=leg,  # type: ignore[arg-type]  # None: the rod of material and section
-        form=form,
-    )
+    cones = {}
+    for end in ("base_cone", "platform_cone"):
+        text = el.get(end)
+        if text is not None:
+            try:
+                cones[end] = parse_quantity(text, "angle", f"attribute {end}")
+            except InvalidInputError as exc:
+                raise ModelFormatError(f"{source}: {where}: {exc}") from exc
+    try:
+        return LimbSpec(
+            name=name,
+            closure=closure,
+            carries_platform=carries == "true",
+            material=material,
+            section=section,
+            where=where,
+            leg=leg,  # type: ignore[arg-type]  # None: the rod of material and section
+            form=form,
+            **cones,
+        )
+    except InvalidInputError as exc:
+        raise ModelFormatError(f"{source}: {exc}") from exc
 
 
 LIMB_CHILDREN = ("material", "section", "stiffness", *COMPONENT_KINDS)

@@ -44,7 +44,7 @@ from .mass_matrix import INERTIA_TOLERANCE
 from .modal import frequencies_hz, generalized_modes
 
 if TYPE_CHECKING:
-    from ..kinematics.inverse_geometry import TwoAxisSolver
+    from ..batch.two_axis import TwoAxisSolver
     from ..kinematics.mechanism import Mechanism
     from ..payload import Payload
 

@@ -8,8 +8,8 @@ import numpy as np
 import pinocchio as pin
 
 import parastiff
+from parastiff.batch.two_axis import OneLimbSolver, TwoAxisSolver
 from parastiff.kinematics.closed_form import FixedAxes
-from parastiff.kinematics.inverse_geometry import OneLimbSolver, TwoAxisSolver
 from parastiff.spatial import pose_features
 
 

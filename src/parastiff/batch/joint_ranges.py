@@ -1,0 +1,148 @@
+"""The joints' angular ranges as plain arrays, and the poses whose joints leave them (numpy).
+
+Two kinds of range, both read from the model (``kinematics/record.py`` builds the record):
+
+- a **cone** at either end of a leg: the largest angle [rad] between the leg's direction and
+  the joint's neutral axis, the leg's direction at home in the frame of the body the
+  joint sits on (the base for the base joint, the platform for the platform joint). A
+  ball or S joint's range is one cone (``base_cone``, ``platform_cone`` of a ``<limb>``);
+- the **URDF limits of the two revolutes of a base joint** that turn the leg (a U joint's
+  two axes; an S made of three revolutes has its spin free). With the axes a1 (fixed in
+  the base), a2 (turning with a1) and the home direction e, all three orthogonal (a
+  Cardan joint whose cross sits across the leg), and s = (a2 x e).a1 = +-1, the leg's
+  direction d = R(a1, t1) R(a2, t2) e gives
+
+      t2 = asin(s d.a1),   t1 = atan2(-s d.a2, d.e),
+
+  the branch with |t2| <= pi/2, the one the closed form takes (nearest to zero). A base
+  joint whose axes are not orthogonal so is not checked here (the single-pose path checks
+  its revolutes' limits from Pinocchio's q).
+
+Angles are compared with a slack of :data:`ANGLE_TOLERANCE`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..readonly import freeze, read_only
+
+Array = NDArray[np.float64]
+
+ANGLE_TOLERANCE = 1e-9
+"""[rad] by which a joint may pass its range (rounding of the closure)."""
+
+
+@dataclass(frozen=True, eq=False)
+class JointRanges:
+    """The angular ranges of a mechanism's joints (rad; base and platform frames; read-only).
+
+    Attributes:
+        limb_names: for messages.
+        home_directions: n x 3, every leg's unit direction A -> B at home, base frame.
+        home_directions_platform: n x 3, the same in the platform frame.
+        base_cone, platform_cone: n, the cone of each end [rad]; inf where none is stated.
+        axes: n x 3 x 3, rows a1, a2 and s e of each base joint's two turning axes (base frame, at home).
+        angle_low, angle_high: n x 2, the URDF limits of t1 and t2 [rad]; -inf / inf where
+            the joint is not limited or its axes are not orthogonal to each other and the leg.
+        angle_names: n x 2 joint names (for messages).
+
+    """
+
+    limb_names: tuple[str, ...]
+    home_directions: Array
+    home_directions_platform: Array
+    base_cone: Array
+    platform_cone: Array
+    axes: Array
+    angle_low: Array
+    angle_high: Array
+    angle_names: tuple[tuple[str, str], ...]
+
+    def __post_init__(self) -> None:
+        for name in ("home_directions", "home_directions_platform", "base_cone", "platform_cone", "axes", "angle_low", "angle_high"):
+            object.__setattr__(self, name, read_only(getattr(self, name)))
+
+    @property
+    def cones(self) -> bool:
+        """Whether any cone is stated."""
+        return bool(np.isfinite(self.base_cone).any() or np.isfinite(self.platform_cone).any())
+
+    @property
+    def angles(self) -> bool:
+        """Whether any base joint's angle is limited."""
+        return bool(np.isfinite(self.angle_low).any() or np.isfinite(self.angle_high).any())
+
+    @property
+    def limited(self) -> bool:
+        """Whether any range binds at all (else nothing need be checked)."""
+        return self.cones or self.angles
+
+
+TWO_PI = 2.0 * np.pi
+
+
+def within(angle: Array, low: Array, high: Array) -> NDArray[np.bool_]:
+    """Whether ``angle`` [rad] lies in [low, high] up to whole turns (a URDF range may be [0, 2 pi], an angle is in (-pi, pi])."""
+    with np.errstate(invalid="ignore"):  # an unlimited side: inf - inf
+        past_low = np.mod(angle - low, TWO_PI)
+        inside = (past_low <= high - low + ANGLE_TOLERANCE) | (TWO_PI - past_low <= ANGLE_TOLERANCE)
+    return np.where(np.isfinite(low) & np.isfinite(high), inside, (angle >= low - ANGLE_TOLERANCE) & (angle <= high + ANGLE_TOLERANCE))
+
+
+def cone_angles(ranges: JointRanges, rotations: Array, directions: Array) -> tuple[Array, Array]:
+    """The angles [rad] of every leg to its base and platform cones' axes (each N x n).
+
+    ``rotations``: N x 3 x 3 platform orientations; ``directions``: N x n x 3 unit leg directions (base frame).
+    """
+    base = np.einsum("pij,ij->pi", directions, ranges.home_directions)
+    local = np.einsum("pji,pkj->pki", rotations, directions)  # R^T d per leg
+    platform = np.einsum("pij,ij->pi", local, ranges.home_directions_platform)
+    return np.arccos(np.clip(base, -1.0, 1.0)), np.arccos(np.clip(platform, -1.0, 1.0))
+
+
+def base_angles(ranges: JointRanges, directions: Array) -> Array:
+    """t1 and t2 [rad] of every base joint (N x n x 2) from the unit leg directions (N x n x 3)."""
+    projected = np.einsum("pij,ikj->pik", directions, ranges.axes)  # d.a1, d.a2, d.(s e)
+    sign = np.sign(np.einsum("ij,ij->i", ranges.axes[:, 2], ranges.home_directions))  # s
+    t2 = np.arcsin(np.clip(sign * projected[..., 0], -1.0, 1.0))
+    t1 = np.arctan2(-sign * projected[..., 1], sign * projected[..., 2])
+    return np.stack([t1, t2], axis=-1)
+
+
+def outside(ranges: JointRanges, rotations: Array, directions: Array) -> NDArray[np.bool_]:
+    """N booleans: True where a joint of the pose is outside its range."""
+    out = np.zeros(directions.shape[0], dtype=bool)
+    if ranges.cones:
+        base, platform = cone_angles(ranges, rotations, directions)
+        out |= (base > ranges.base_cone + ANGLE_TOLERANCE).any(axis=1)
+        out |= (platform > ranges.platform_cone + ANGLE_TOLERANCE).any(axis=1)
+    if ranges.angles:
+        angles = base_angles(ranges, directions)
+        out |= (~within(angles, ranges.angle_low, ranges.angle_high)).any(axis=(1, 2))
+    return freeze(out)
+
+
+def first_outside(ranges: JointRanges, rotation: Array, directions: Array) -> str | None:
+    """What the first joint outside its range is, in limb order (base cone, platform cone, angles), or None."""
+    base, platform = cone_angles(ranges, rotation[None], directions[None])
+    angles = base_angles(ranges, directions[None])[0]
+    for i, limb in enumerate(ranges.limb_names):
+        if base[0, i] > ranges.base_cone[i] + ANGLE_TOLERANCE:
+            return f"limb {limb}'s base joint would turn {np.degrees(base[0, i]):.4g} deg off its axis, beyond its cone of {np.degrees(ranges.base_cone[i]):.4g} deg"
+        if platform[0, i] > ranges.platform_cone[i] + ANGLE_TOLERANCE:
+            return (
+                f"limb {limb}'s platform joint would turn {np.degrees(platform[0, i]):.4g} deg off its axis, "
+                f"beyond its cone of {np.degrees(ranges.platform_cone[i]):.4g} deg"
+            )
+        for k in range(2):
+            low, high = ranges.angle_low[i, k], ranges.angle_high[i, k]
+            if not within(angles[i, k], low, high):
+                return (
+                    f"limb {limb}'s joint {ranges.angle_names[i][k]} would be at {np.degrees(angles[i, k]):.4g} deg, "
+                    f"outside its range [{np.degrees(low):.4g}, {np.degrees(high):.4g}] deg"
+                )
+    return None
