@@ -152,3 +152,21 @@ def test_a_sidecar_states_cones_with_units(tmp_path):
     )
     limb = read_sidecar(side).limbs[0]
     assert limb.base_cone == pytest.approx(math.radians(35.0), rel=1e-15) and limb.platform_cone == 0.5
+
+
+@pytest.mark.parametrize("name", ["paper_6sps", "tight_u"])
+def test_the_compiled_check_marks_the_poses_numpy_marks(name):
+    # The numba kernel compares without asin or atan2 (cos, sin and tan of the limits), numpy with
+    # the angles: the same poses, on 20 000 random poses either side of the ranges. Only a pose within
+    # rounding (~1e-15 rad) of a limit could part them: about 2e-10 of a chance for this sample.
+    from .conftest import require_module
+
+    require_module("numba", "pip install parastiff[fast]")
+    mech = tight_u_joints(15.0) if name == "tight_u" else parastiff.load(name)
+    rng = np.random.default_rng(8)
+    poses = mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (20000, 6)) * np.array([0.05, 0.05, 0.05, 0.9, 0.9, 0.9])
+    by_numpy = mech.analyze_many(poses, [0, 0, -1, 0, 0, 0], backend="numpy")
+    by_numba = mech.analyze_many(poses, [0, 0, -1, 0, 0, 0], backend="numba")
+    np.testing.assert_array_equal(by_numba.status, by_numpy.status)
+    assert 2000 < int((by_numba.status == UNREACHABLE).sum()) < 19000
+    assert np.isnan(by_numba.vwi[by_numba.status == UNREACHABLE]).all()

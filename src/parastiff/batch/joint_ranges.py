@@ -146,3 +146,40 @@ def first_outside(ranges: JointRanges, rotation: Array, directions: Array) -> st
                     f"outside its range [{np.degrees(low):.4g}, {np.degrees(high):.4g}] deg"
                 )
     return None
+
+
+# Columns of the compiled check's table (n x N_JOINT_COLUMNS, one row per leg): the comparisons of
+# outside() written without transcendental functions, with the tolerance folded in.
+(J_BX, J_BY, J_BZ, J_AX, J_AY, J_AZ) = range(6)  # b [m, platform frame], A [m]
+(J_D0X, J_D0Y, J_D0Z, J_COS_BASE) = range(6, 10)  # the base cone's axis and cos(cone + tol) (-2: none)
+(J_DPX, J_DPY, J_DPZ, J_COS_PLATFORM) = range(10, 14)  # the platform cone's axis (platform frame), its cosine
+(J_A1X, J_A1Y, J_A1Z, J_A2X, J_A2Y, J_A2Z, J_EX, J_EY, J_EZ) = range(14, 23)  # a1, a2, s e
+(J_TAN_LOW1, J_TAN_HIGH1, J_SIN_LOW2, J_SIN_HIGH2) = range(23, 27)  # tan of t1's limits, sin of t2's (+-inf: none)
+N_JOINT_COLUMNS = 27
+
+
+def algebraic(ranges: JointRanges) -> bool:
+    """Whether every angle limit lies strictly within (-pi/2, pi/2), so that tan and sin compare as the angles do."""
+    finite = np.concatenate([ranges.angle_low[np.isfinite(ranges.angle_low)], ranges.angle_high[np.isfinite(ranges.angle_high)]])
+    return bool((np.abs(finite) < 0.5 * np.pi - 1e-6).all())
+
+
+def joint_table(ranges: JointRanges, base_points: Array, platform_points: Array) -> Array:
+    """The compiled check's per-leg table (columns ``J_*``) for ranges whose limits are :func:`algebraic`."""
+    n = base_points.shape[0]
+    out = np.empty((n, N_JOINT_COLUMNS))
+    out[:, J_BX : J_BZ + 1], out[:, J_AX : J_AZ + 1] = platform_points, base_points
+    out[:, J_D0X : J_D0Z + 1], out[:, J_DPX : J_DPZ + 1] = ranges.home_directions, ranges.home_directions_platform
+    with np.errstate(invalid="ignore"):
+        out[:, J_COS_BASE] = np.where(np.isfinite(ranges.base_cone), np.cos(np.minimum(ranges.base_cone + ANGLE_TOLERANCE, np.pi)), -2.0)
+        out[:, J_COS_PLATFORM] = np.where(
+            np.isfinite(ranges.platform_cone), np.cos(np.minimum(ranges.platform_cone + ANGLE_TOLERANCE, np.pi)), -2.0
+        )
+    out[:, J_A1X : J_EZ + 1] = ranges.axes.reshape(n, 9)
+    low, high = ranges.angle_low, ranges.angle_high
+    with np.errstate(invalid="ignore"):
+        out[:, J_TAN_LOW1] = np.where(np.isfinite(low[:, 0]), np.tan(low[:, 0] - ANGLE_TOLERANCE), -np.inf)
+        out[:, J_TAN_HIGH1] = np.where(np.isfinite(high[:, 0]), np.tan(high[:, 0] + ANGLE_TOLERANCE), np.inf)
+        out[:, J_SIN_LOW2] = np.where(np.isfinite(low[:, 1]), np.sin(low[:, 1] - ANGLE_TOLERANCE), -np.inf)
+        out[:, J_SIN_HIGH2] = np.where(np.isfinite(high[:, 1]), np.sin(high[:, 1] + ANGLE_TOLERANCE), np.inf)
+    return out

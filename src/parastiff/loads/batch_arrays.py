@@ -214,7 +214,7 @@ def evaluate_loaded(
             )
         if (status[start:stop] == kernel.NONFINITE).any():
             require_finite(chunk, start)
-        unreachable = outside_joint_ranges(geometry, chunk)
+        unreachable = outside_joint_ranges(geometry, chunk, status[start:stop])
         if converged is not None:
             unreachable |= ~converged
         if unreachable.any():
