@@ -24,6 +24,7 @@ Angles are compared with a slack of :data:`ANGLE_TOLERANCE`.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -183,3 +184,87 @@ def joint_table(ranges: JointRanges, base_points: Array, platform_points: Array)
         out[:, J_SIN_LOW2] = np.where(np.isfinite(low[:, 1]), np.sin(low[:, 1] - ANGLE_TOLERANCE), -np.inf)
         out[:, J_SIN_HIGH2] = np.where(np.isfinite(high[:, 1]), np.sin(high[:, 1] + ANGLE_TOLERANCE), np.inf)
     return out
+
+
+@dataclass(frozen=True, eq=False)
+class OnePoseCheck:
+    """The comparisons of :func:`outside` for one pose, arranged for two small products (plain numpy).
+
+    ``outside_one`` is the quick test the single-pose path runs on every pose; only a pose it
+    flags is looked at with :func:`first_outside` (the angles themselves, for the message).
+
+    Attributes:
+        axes: n x 4 x 3 per leg: the base cone's axis d0, s a1, -s a2 and e (base frame).
+        platform_axes: n x 3, the platform cone's axis (platform frame).
+        low, high: n x 4 bounds of (u.d0, s u.a1, -s u.a2, u.e) as multiples of L (the first
+            three) and of u.e (the third): cos(cone), sin and tan of the limits (+-inf: none).
+        cos_platform: n, cos of the platform cone (-2: none).
+        angles: whether the base joints' limits are checked.
+
+    """
+
+    axes: Array
+    platform_axes: Array
+    low: Array
+    high: Array
+    cos_platform: Array
+    angles: bool
+
+    @classmethod
+    def of(cls, ranges: JointRanges, base_points: Array, platform_points: Array) -> OnePoseCheck:
+        """The check of ``ranges`` (angle limits compared through sin and tan: :func:`algebraic` ranges only)."""
+        t = joint_table(ranges, base_points, platform_points)
+        n = t.shape[0]
+        e = t[:, J_EX : J_EZ + 1]
+        sign = np.sign(np.einsum("ij,ij->i", e, t[:, J_D0X : J_D0Z + 1]))[:, None]
+        axes = np.stack([t[:, J_D0X : J_D0Z + 1], sign * t[:, J_A1X : J_A1Z + 1], -sign * t[:, J_A2X : J_A2Z + 1], sign * e], axis=1)
+        low = np.stack([t[:, J_COS_BASE], t[:, J_SIN_LOW2], t[:, J_TAN_LOW1], np.zeros(n)], axis=1)
+        high = np.stack([np.full(n, np.inf), t[:, J_SIN_HIGH2], t[:, J_TAN_HIGH1], np.full(n, np.inf)], axis=1)
+        return cls(
+            read_only(axes),
+            read_only(t[:, J_DPX : J_DPZ + 1]),
+            read_only(low),
+            read_only(high),
+            read_only(t[:, J_COS_PLATFORM]),
+            ranges.angles,
+        )
+
+    @cached_property
+    def _rows(self) -> list[tuple[float, ...]]:
+        """Per leg, as Python floats: d0, s a1, -s a2, e, d0', cos(cone), cos(cone'), sin and tan bounds."""
+        rows = []
+        for i in range(self.axes.shape[0]):
+            rows.append(
+                (
+                    *self.axes[i].ravel().tolist(),
+                    *self.platform_axes[i].tolist(),
+                    float(self.low[i, 0]),
+                    float(self.cos_platform[i]),
+                    float(self.low[i, 1]),
+                    float(self.high[i, 1]),
+                    float(self.low[i, 2]),
+                    float(self.high[i, 2]),
+                )
+            )
+        return rows
+
+    def outside_one(self, rotation: Array, legs: Array, lengths: Array) -> bool:
+        """Whether a joint leaves its range at platform orientation ``rotation`` with legs A_i -> B_i ``legs`` (n x 3) [m] of ``lengths``.
+
+        On Python floats: for a handful of legs that is quicker than numpy's small products.
+        """
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation.tolist()
+        for (ux, uy, uz), length, row in zip(legs.tolist(), lengths.tolist(), self._rows, strict=True):
+            (d0x, d0y, d0z, a1x, a1y, a1z, a2x, a2y, a2z, ex, ey, ez, px, py, pz, cos_base, cos_platform, s_low, s_high, t_low, t_high) = (
+                row
+            )
+            if ux * d0x + uy * d0y + uz * d0z < cos_base * length:
+                return True
+            vx, vy, vz = ux * r00 + uy * r10 + uz * r20, ux * r01 + uy * r11 + uz * r21, ux * r02 + uy * r12 + uz * r22  # R^T u
+            if vx * px + vy * py + vz * pz < cos_platform * length:
+                return True
+            if self.angles:
+                turn, across, along = ux * a1x + uy * a1y + uz * a1z, ux * a2x + uy * a2y + uz * a2z, ux * ex + uy * ey + uz * ez
+                if not (s_low * length <= turn <= s_high * length and along > 0.0 and t_low * along <= across <= t_high * along):
+                    return True
+        return False

@@ -61,31 +61,39 @@ def solve_at_pose(mech: Mechanism, values: Array, given: NDArray[np.bool_] | Non
     cfg = Configuration(mech, q, pose, copy=False)
     if cfg.pose_gap(targets, features) >= CLOSED_FORM_ACCEPTED:
         cfg = Configuration(mech, newton_refine(mech, q, rotation, position), pose)
-    check_joint_ranges(mech, cfg.q, rotation, legs / lengths[:, None])
+    check_joint_ranges(mech, cfg.q, rotation, legs, lengths)
     return cfg
 
 
-def check_joint_ranges(mech: Mechanism, q: Array, rotation: Array, directions: Array) -> None:
+def check_joint_ranges(mech: Mechanism, q: Array, rotation: Array, legs: Array, lengths: Array) -> None:
     """Raise when a joint leaves its angular range: a cone or a base joint's limits (as the batch), then any limited revolute of a U or S.
 
-    ``directions`` are the legs' unit vectors A_i -> B_i (n x 3, base frame), ``rotation`` the platform's R.
+    ``legs`` are the vectors A_i -> B_i (n x 3, base frame) [m] and ``lengths`` their norms,
+    ``rotation`` the platform's R. A quick test of every joint first (a few small products);
+    the angles are computed only for a pose it flags.
 
     Raises:
         UnreachablePoseError: naming the limb, the joint and its angle.
 
     """
-    ranges = mech.joint_ranges
-    if ranges is not None:
-        why = first_outside(ranges, rotation, directions)
+    ranges, quick = mech.joint_ranges, mech.joint_range_check
+    if ranges is not None and (quick is None or quick.outside_one(rotation, legs, lengths)):
+        why = first_outside(ranges, rotation, legs / lengths[:, None])
         if why is not None:
             raise UnreachablePoseError(f"{mech.name}: {why}")
-    for limb_name, joint_name, index, low, high in mech.limited_revolutes:
-        angle = float(q[index])
-        if not bool(within(np.array(angle), np.array(low), np.array(high))):
-            raise UnreachablePoseError(
-                f"{mech.name}: limb {limb_name}'s joint {joint_name} would be at {math.degrees(angle):.4g} deg, "
-                f"outside its range [{math.degrees(low):.4g}, {math.degrees(high):.4g}] deg"
-            )
+    revolutes = mech.limited_revolutes
+    if not revolutes:
+        return
+    index, low, high = (np.array([r[k] for r in revolutes]) for k in (2, 3, 4))
+    inside = within(np.asarray(q)[index.astype(np.intp)], low, high)
+    if inside.all():
+        return
+    limb_name, joint_name, at, lower, upper = revolutes[int(np.flatnonzero(~inside)[0])]
+    angle = float(q[at])
+    raise UnreachablePoseError(
+        f"{mech.name}: limb {limb_name}'s joint {joint_name} would be at {math.degrees(angle):.4g} deg, "
+        f"outside its range [{math.degrees(lower):.4g}, {math.degrees(upper):.4g}] deg"
+    )
 
 
 def check_limb_lengths(mech: Mechanism, lengths: Array, full_pose_given: bool) -> None:

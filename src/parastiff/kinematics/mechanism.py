@@ -13,7 +13,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..batch import BatchGeometry
-from ..batch.joint_ranges import JointRanges
+from ..batch.joint_ranges import JointRanges, OnePoseCheck, algebraic
 from ..conventions import LENGTH_TOLERANCE, POSE_COORDINATES
 from ..errors import InvalidInputError, ParastiffError, UnknownNameError
 from ..model import ModelExtension
@@ -230,7 +230,17 @@ class Mechanism:
 
     @cached_property
     def limited_revolutes(self) -> tuple[tuple[str, str, int, float, float], ...]:
-        """(limb, joint, q index, lower, upper [rad]) of every revolute of a U or S joint whose URDF limits bind (below pi in magnitude)."""
+        """(limb, joint, q index, lower, upper [rad]) of every revolute of a U or S joint whose URDF limits bind (below pi in magnitude).
+
+        Those the :attr:`joint_ranges` check already (a Cardan joint's two revolutes) are left out.
+        """
+        ranges, start = self.joint_ranges, self.closed_form
+        covered: set[int] = set()
+        if ranges is not None:
+            for i in range(len(self.limbs)):
+                for k, column in enumerate((start.q_index1, start.q_index2)):
+                    if np.isfinite(ranges.angle_low[i, k]) or np.isfinite(ranges.angle_high[i, k]):
+                        covered.add(int(column[i]))
         out = []
         for limb in self.limbs:
             for group in limb.groups:
@@ -241,9 +251,19 @@ class Mechanism:
                         continue
                     index = self.model.joints[joint.joint_id].idx_q
                     low, high = float(self.model.lowerPositionLimit[index]), float(self.model.upperPositionLimit[index])
-                    if (low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi:  # a range of a whole turn does not bind
+                    binds = (low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi  # a range of a whole turn does not bind
+                    if binds and int(index) not in covered:
                         out.append((limb.name, joint.name, int(index), low, high))
         return tuple(out)
+
+    @cached_property
+    def joint_range_check(self) -> OnePoseCheck | None:
+        """The quick one-pose test of :attr:`joint_ranges` (None without ranges, or with limits past 90 deg: then the angles are checked)."""
+        ranges = self.joint_ranges
+        if ranges is None or (ranges.angles and not algebraic(ranges)):
+            return None
+        base_points, platform_points, _ = self.limb_columns
+        return OnePoseCheck.of(ranges, base_points, platform_points)
 
     @cached_property
     def joint_ranges(self) -> JointRanges | None:
