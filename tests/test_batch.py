@@ -221,6 +221,7 @@ def test_numba_kernel_odd_limb_count_large_angles_and_partial_blocks(paper_mech)
         min_length=np.r_[g.min_length, g.min_length[0]],
         max_length=np.r_[g.max_length, g.max_length[0]],
         fixed_length=np.r_[g.fixed_length, g.fixed_length[0]],
+        joint_ranges=None,  # the kernel's layout is the point here, not the joints' ranges
     )
     poses = random_poses(paper_mech, 261, seed=9)
     poses[::3, 3:] += 2 * np.pi * np.array([1.0, -3.0, 40000.0])  # yaw beyond 1e5 rad every third pose

@@ -140,7 +140,9 @@ def evaluate(
             exact = evaluate_numpy(geometry, poses[undecided], wrench, want_stiffness, want_forces)
             for key, values in exact.items():
                 out[key][undecided] = values
-    if geometry.joint_ranges is not None:
+    # The stiffness kernel checks the joint ranges itself (a pose outside is unreachable there, so
+    # none of the undecided poses numpy settled above is outside); the other paths check here.
+    if geometry.joint_ranges is not None and not (chosen == "numba" and numba_backend.in_kernel_joint_ranges(geometry)):
         _mark_unsolved(out, outside_joint_ranges(geometry, poses, out["status"] if chosen == "numba" else None, parallel))
     out["backend"] = chosen  # type: ignore[assignment]
     return out

@@ -11,6 +11,19 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from ..joint_ranges import (
+    J_A1X,
+    J_A2X,
+    J_COS_BASE,
+    J_COS_PLATFORM,
+    J_D0X,
+    J_DPX,
+    J_EX,
+    J_SIN_HIGH2,
+    J_SIN_LOW2,
+    J_TAN_HIGH1,
+    J_TAN_LOW1,
+)
 from .primitives import (
     BLOCK,
     FAST_MATH,
@@ -20,6 +33,7 @@ from .primitives import (
     accumulate,
     accumulate_pair,
     leg_constants,
+    lever_arm,
     limb_line,
     load_poses,
     solve_block,
@@ -64,34 +78,79 @@ def add_limb_pair(s, lv, legs, i, inv_l, store):
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, start, stop):
-    """Evaluate poses start..stop-1 into the output arrays (see numba_backend's docstring)."""
+def add_joint_ranges(s, lv, joints, i, angles):
+    """Leg i's joint ranges for every pose of the sub-block, from its stored direction s = $'[0:3]: 1 into the stroke counter where one is left.
+
+    The comparisons of :mod:`..joint_ranges` on the unit direction: s.d0 >= cos(cone),
+    s.(R d0') >= cos(cone'), and for the base joint's limits sin(low2) <= s s.a1 <= sin(high2),
+    s.e > 0, tan(low1) s.e <= -s s.a2 <= tan(high1) s.e.
+    """
+    c = joints[i]
+    d0x, d0y, d0z, cos_base = c[J_D0X], c[J_D0X + 1], c[J_D0X + 2], c[J_COS_BASE]
+    dpx, dpy, dpz, cos_platform = c[J_DPX], c[J_DPX + 1], c[J_DPX + 2], c[J_COS_PLATFORM]
+    sign = 1.0 if c[J_EX] * d0x + c[J_EX + 1] * d0y + c[J_EX + 2] * d0z >= 0.0 else -1.0
+    a1x, a1y, a1z = sign * c[J_A1X], sign * c[J_A1X + 1], sign * c[J_A1X + 2]
+    a2x, a2y, a2z = -sign * c[J_A2X], -sign * c[J_A2X + 1], -sign * c[J_A2X + 2]
+    ex, ey, ez = sign * c[J_EX], sign * c[J_EX + 1], sign * c[J_EX + 2]
+    s_low, s_high, t_low, t_high = c[J_SIN_LOW2], c[J_SIN_HIGH2], c[J_TAN_LOW1], c[J_TAN_HIGH1]
+    if not angles:
+        for p in range(SUB):
+            l0, l1, l2 = lv[p], lv[SUB + p], lv[2 * SUB + p]
+            rdx, rdy, rdz, _, _, _ = lever_arm(s, p, dpx, dpy, dpz, 0.0, 0.0, 0.0)  # R d0'
+            bad = (l0 * d0x + l1 * d0y + l2 * d0z < cos_base) | (l0 * rdx + l1 * rdy + l2 * rdz < cos_platform)
+            s[U_ * SUB + p] += 1.0 if bad else 0.0
+        return
+    for p in range(SUB):
+        l0, l1, l2 = lv[p], lv[SUB + p], lv[2 * SUB + p]
+        rdx, rdy, rdz, _, _, _ = lever_arm(s, p, dpx, dpy, dpz, 0.0, 0.0, 0.0)
+        bad = (l0 * d0x + l1 * d0y + l2 * d0z < cos_base) | (l0 * rdx + l1 * rdy + l2 * rdz < cos_platform)
+        turn, across, along = l0 * a1x + l1 * a1y + l2 * a1z, l0 * a2x + l1 * a2y + l2 * a2z, l0 * ex + l1 * ey + l2 * ez
+        bad |= (turn < s_low) | (turn > s_high) | (along <= 0.0) | (across < t_low * along) | (across > t_high * along)
+        s[U_ * SUB + p] += 1.0 if bad else 0.0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
+def evaluate_range(
+    poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges, start, stop
+):  # fmt: skip
+    """Evaluate poses start..stop-1 into the output arrays (see numba_backend's docstring).
+
+    ``ranges``: 0 no joint ranges, 1 cones, 2 cones and the base joints' limits (``joints``:
+    the table of :func:`..joint_ranges.joint_table`); a pose outside is unreachable.
+    """
     n_limb = legs.shape[0]
+    keep = want_f or ranges > 0  # the lines of every limb are kept for the forces or the joint ranges
     s = np.empty(N_SEG * SUB)
-    ln = np.empty(7 * (n_limb if want_f else 1) * SUB)  # $' and k per limb (only the current limb's without forces)
+    ln = np.empty(7 * (n_limb if keep else 1) * SUB)  # $' and k per limb (only the current limb's when not kept)
     w0, w1, w2, w3, w4, w5 = w_scaled[0], w_scaled[1], w_scaled[2], w_scaled[3], w_scaled[4], w_scaled[5]
     for first in range(start, stop, SUB):
         m = min(SUB, stop - first)
         load_poses(s, poses, first, m)
         for i in range(0, n_limb - 1, 2):
-            add_limb_pair(s, ln[7 * i * SUB : (7 * i + 14) * SUB], legs, i, inv_l, want_f)  # not written without forces
+            add_limb_pair(s, ln[7 * i * SUB : (7 * i + 14) * SUB], legs, i, inv_l, keep)  # not written when not kept
         if n_limb % 2 == 1:  # the last limb alone
-            o = 7 * (n_limb - 1) * SUB if want_f else 0
+            o = 7 * (n_limb - 1) * SUB if keep else 0
             add_limb(s, ln[o : o + 7 * SUB], legs, n_limb - 1, inv_l)
+        if ranges > 0:
+            for i in range(n_limb):
+                add_joint_ranges(s, ln[7 * i * SUB : (7 * i + 7) * SUB], joints, i, ranges > 1)
         solve_block(s, w0, w1, w2, w3, w4, w5, max_condition)
         store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, kout, forces, cond, status)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def serial(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status):
+def serial(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges):
     """Evaluate every pose on the calling thread."""
-    evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, 0, poses.shape[0])
+    n = poses.shape[0]
+    evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges, 0, n)
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
-def parallel(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status):
+def parallel(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges):
     """Evaluate every pose, blocks of BLOCK poses spread over numba's threads."""
     n = poses.shape[0]
     for b in numba.prange((n + BLOCK - 1) // BLOCK):
         stop = min(n, (b + 1) * BLOCK)
-        evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, b * BLOCK, stop)
+        evaluate_range(
+            poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges, b * BLOCK, stop
+        )  # fmt: skip

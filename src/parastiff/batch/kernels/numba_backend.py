@@ -41,6 +41,7 @@ from typing import Any
 
 import numpy as np
 
+from ..joint_ranges import N_JOINT_COLUMNS, algebraic, joint_table
 from ..results import empty_outputs
 from .layout import leg_table
 
@@ -161,8 +162,14 @@ def evaluate_numba(
     if not poses.flags.writeable:  # numba would compile another specialisation for read-only input
         poses = poses.copy()
     kernel: Any = compiled.parallel if parallel else compiled.serial
+    extra: tuple[Any, ...] = ()
     if geometry.flexure is None:
         legs = leg_table(geometry)
+        joints, ranges = np.zeros((1, N_JOINT_COLUMNS)), 0
+        if in_kernel_joint_ranges(geometry):
+            joints = joint_table(geometry.joint_ranges, geometry.base_points, geometry.platform_points)
+            ranges = 2 if geometry.joint_ranges.angles else 1
+        extra = (joints, ranges)
     else:  # legs that carry moments: the kernel of compiled_flexure, their flexure rows beside the constants
         from . import compiled_flexure as flexure
 
@@ -183,5 +190,12 @@ def evaluate_numba(
             forces,
             out["condition_number"],
             out["status"],
+            *extra,
         )
     return out
+
+
+def in_kernel_joint_ranges(geometry: Any) -> bool:
+    """Whether the stiffness kernel checks the joint ranges itself (two-force legs, ranges whose limits compare through sin and tan)."""
+    ranges = geometry.joint_ranges
+    return ranges is not None and geometry.flexure is None and (not ranges.angles or algebraic(ranges))
