@@ -59,15 +59,26 @@ def tight_u_joints(degrees: float) -> parastiff.Mechanism:
     return parastiff.load_mechanism_from_string(text.replace(SIXTY_DEGREES, f'lower="{-limit!r}" upper="{limit!r}"'), name="tight_u")
 
 
-@pytest.mark.parametrize("name", ["paper_6sps", "hexapod_6ups", "machining_hexapod", "tight_u"])
+def tight_flexure_cones(degrees: float) -> parastiff.Mechanism:
+    """precision_hexapod (legs with flexure joints: the flexure kernel) with cones of ``degrees`` instead of 25 deg."""
+    from parastiff.model.builtin import resolve_model
+
+    text = resolve_model("precision_hexapod").read_text(encoding="utf-8")
+    assert text.count('cone="25 deg"') == 12
+    return parastiff.load_mechanism_from_string(text.replace('cone="25 deg"', f'cone="{degrees} deg"'), name="tight_flexure")
+
+
+@pytest.mark.parametrize("name", ["paper_6sps", "hexapod_6ups", "machining_hexapod", "tight_flexure", "tight_u"])
 def test_the_batch_and_at_agree_on_poses_either_side_of_the_ranges(name):
     # Random poses with angles up to 0.9 rad: some pass a cone or a U limit, some do not; a pose is
     # unreachable in the batch exactly when at() refuses it (for its strokes or its joints).
-    mech = tight_u_joints(15.0) if name == "tight_u" else parastiff.load(name)
+    makers = {"tight_u": lambda: tight_u_joints(15.0), "tight_flexure": lambda: tight_flexure_cones(3.0)}
+    mech = makers[name]() if name in makers else parastiff.load(name)
     rng = np.random.default_rng(5)
     home = mech.home_pose.as_vector()
-    poses = home + rng.uniform(-1.0, 1.0, (300, 6)) * np.array([0.05, 0.05, 0.05, 0.9, 0.9, 0.9])
-    batch = mech.analyze_many(poses, [0, 0, -1, 0, 0, 0])
+    scale = 0.2 if name == "tight_flexure" else 1.0  # its struts' short stroke
+    poses = home + rng.uniform(-1.0, 1.0, (300, 6)) * np.array([0.05, 0.05, 0.05, 0.9, 0.9, 0.9]) * scale
+    batch = mech.analyze_many(poses, [0, 0, -1, 0, 0, 0])  # the flexure kernel for tight_flexure
     joint_refusals = 0
     for pose, status in zip(poses, batch.status, strict=True):
         try:
@@ -170,3 +181,19 @@ def test_the_compiled_check_marks_the_poses_numpy_marks(name):
     np.testing.assert_array_equal(by_numba.status, by_numpy.status)
     assert 2000 < int((by_numba.status == UNREACHABLE).sum()) < 19000
     assert np.isnan(by_numba.vwi[by_numba.status == UNREACHABLE]).all()
+
+
+@pytest.mark.parametrize("name", ["paper_6sps", "tight_u"])
+def test_the_loaded_batch_refuses_the_poses_the_stiffness_batch_refuses(name):
+    # Each compiled kernel checks the ranges on the leg directions it holds: the loaded kernel and
+    # the stiffness kernel mark the same poses unreachable.
+    from .conftest import require_module
+
+    require_module("numba", "pip install parastiff[fast]")
+    mech = tight_u_joints(15.0) if name == "tight_u" else parastiff.load(name)
+    rng = np.random.default_rng(4)
+    poses = mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (2000, 6)) * np.array([0.05, 0.05, 0.05, 0.9, 0.9, 0.9])
+    stiffness = mech.analyze_many(poses, [0, 0, -1, 0, 0, 0])
+    loaded = mech.analyze_many_loaded(poses, [0, 0, -1, 0, 0, 0], stiffness=False)
+    np.testing.assert_array_equal(loaded.status == UNREACHABLE, stiffness.status == UNREACHABLE)
+    assert 200 < int((loaded.status == UNREACHABLE).sum()) < 1900

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import contextlib
 from collections.abc import Callable, Sequence
 from typing import Any, Protocol
 
@@ -15,7 +14,7 @@ from .closure import solve_free_coordinates
 from .geometry import BatchGeometry
 from .inputs import callback, coordinate_names, flag, positive_int, positive_real, real_array, real_vector
 from .inputs import name as choose
-from .joint_ranges import algebraic, joint_table, outside
+from .joint_ranges import outside
 from .kernels import numba_backend
 from .kernels.numpy_reference import evaluate_numpy
 from .kernels.rotations import rpy_matrices
@@ -140,10 +139,10 @@ def evaluate(
             exact = evaluate_numpy(geometry, poses[undecided], wrench, want_stiffness, want_forces)
             for key, values in exact.items():
                 out[key][undecided] = values
-    # The stiffness kernel checks the joint ranges itself (a pose outside is unreachable there, so
-    # none of the undecided poses numpy settled above is outside); the other paths check here.
+    # The compiled kernels check the joint ranges themselves (a pose outside is unreachable there,
+    # so none of the undecided poses numpy settled above is outside); numpy checks here.
     if geometry.joint_ranges is not None and not (chosen == "numba" and numba_backend.in_kernel_joint_ranges(geometry)):
-        _mark_unsolved(out, outside_joint_ranges(geometry, poses, out["status"] if chosen == "numba" else None, parallel))
+        _mark_unsolved(out, outside_joint_ranges(geometry, poses))
     out["backend"] = chosen  # type: ignore[assignment]
     return out
 
@@ -267,26 +266,14 @@ JOINT_CHUNK = 65536
 """Poses per pass of the joint-range check (its temporaries are a few arrays of N x n x 3)."""
 
 
-def outside_joint_ranges(
-    geometry: BatchGeometry, poses: Array, status: NDArray[np.int8] | None = None, parallel: bool = True
-) -> NDArray[np.bool_]:
-    """N booleans: True where a joint of the pose leaves its angular range (:mod:`.joint_ranges`; False without ranges).
+def outside_joint_ranges(geometry: BatchGeometry, poses: Array) -> NDArray[np.bool_]:
+    """N booleans: True where a joint of the pose leaves its angular range (:mod:`.joint_ranges`, numpy; False without ranges).
 
-    With ``status`` (the poses' codes, numba installed), the compiled check
-    (:mod:`.kernels.compiled_joints`) marks the reachable poses outside UNREACHABLE in it and
-    returns those; else numpy checks every pose.
+    The compiled kernels do the same check themselves on the leg directions they hold.
     """
     out = np.zeros(len(poses), dtype=bool)
     ranges = geometry.joint_ranges
     if ranges is None:
-        return out
-    if status is not None and numba_backend.available() and (not ranges.angles or algebraic(ranges)):
-        from .kernels import compiled_joints
-
-        table = joint_table(ranges, geometry.base_points, geometry.platform_points)
-        kernel = compiled_joints.parallel if parallel else compiled_joints.serial
-        with numba_backend.launch_guard() if parallel else contextlib.nullcontext():
-            kernel(np.ascontiguousarray(poses, dtype=np.float64), table, ranges.angles, status, out)
         return out
     for start in range(0, len(poses), JOINT_CHUNK):
         part = poses[start : start + JOINT_CHUNK]

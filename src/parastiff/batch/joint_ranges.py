@@ -149,7 +149,7 @@ def first_outside(ranges: JointRanges, rotation: Array, directions: Array) -> st
     return None
 
 
-# Columns of the compiled check's table (n x N_JOINT_COLUMNS, one row per leg): the comparisons of
+# Columns of the compiled kernels' joint table (n x N_JOINT_COLUMNS, one row per leg): the comparisons of
 # outside() written without transcendental functions, with the tolerance folded in.
 (J_BX, J_BY, J_BZ, J_AX, J_AY, J_AZ) = range(6)  # b [m, platform frame], A [m]
 (J_D0X, J_D0Y, J_D0Z, J_COS_BASE) = range(6, 10)  # the base cone's axis and cos(cone + tol) (-2: none)

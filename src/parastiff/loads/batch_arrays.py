@@ -180,6 +180,8 @@ def evaluate_loaded(
     completed = np.empty((n, 6)) if solved else array
     from ..batch.kernels import compiled_loaded as kernel
 
+    joints = numba_backend.kernel_joint_ranges(geometry)  # checked in the kernel, unless a limit is past 90 deg
+    checked = numba_backend.in_kernel_joint_ranges(geometry)
     legs = _leg_constants(loaded)
     cheb = np.ascontiguousarray(np.nan_to_num(loaded.buckling))
     constants = (
@@ -211,10 +213,11 @@ def evaluate_loaded(
                 factors[start:stop],
                 deflection[start:stop],
                 status[start:stop],
+                *joints,
             )
         if (status[start:stop] == kernel.NONFINITE).any():
             require_finite(chunk, start)
-        unreachable = outside_joint_ranges(geometry, chunk, status[start:stop])
+        unreachable = np.zeros(len(chunk), dtype=bool) if checked else outside_joint_ranges(geometry, chunk)
         if converged is not None:
             unreachable |= ~converged
         if unreachable.any():

@@ -11,19 +11,6 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from ..joint_ranges import (
-    J_A1X,
-    J_A2X,
-    J_COS_BASE,
-    J_COS_PLATFORM,
-    J_D0X,
-    J_DPX,
-    J_EX,
-    J_SIN_HIGH2,
-    J_SIN_LOW2,
-    J_TAN_HIGH1,
-    J_TAN_LOW1,
-)
 from .primitives import (
     BLOCK,
     FAST_MATH,
@@ -32,8 +19,8 @@ from .primitives import (
     U_,
     accumulate,
     accumulate_pair,
+    add_joint_ranges,
     leg_constants,
-    lever_arm,
     limb_line,
     load_poses,
     solve_block,
@@ -75,38 +62,6 @@ def add_limb_pair(s, lv, legs, i, inv_l, store):
         accumulate_pair(s, p, l0, l1, l2, l3, l4, l5, k, n0, n1, n2, n3, n4, n5, kn)
         store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
         store_line(lv, 7 * SUB + p, n0, n1, n2, n3, n4, n5, kn)
-
-
-@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def add_joint_ranges(s, lv, joints, i, angles):
-    """Leg i's joint ranges for every pose of the sub-block, from its stored direction s = $'[0:3]: 1 into the stroke counter where one is left.
-
-    The comparisons of :mod:`..joint_ranges` on the unit direction: s.d0 >= cos(cone),
-    s.(R d0') >= cos(cone'), and for the base joint's limits sin(low2) <= s s.a1 <= sin(high2),
-    s.e > 0, tan(low1) s.e <= -s s.a2 <= tan(high1) s.e.
-    """
-    c = joints[i]
-    d0x, d0y, d0z, cos_base = c[J_D0X], c[J_D0X + 1], c[J_D0X + 2], c[J_COS_BASE]
-    dpx, dpy, dpz, cos_platform = c[J_DPX], c[J_DPX + 1], c[J_DPX + 2], c[J_COS_PLATFORM]
-    sign = 1.0 if c[J_EX] * d0x + c[J_EX + 1] * d0y + c[J_EX + 2] * d0z >= 0.0 else -1.0
-    a1x, a1y, a1z = sign * c[J_A1X], sign * c[J_A1X + 1], sign * c[J_A1X + 2]
-    a2x, a2y, a2z = -sign * c[J_A2X], -sign * c[J_A2X + 1], -sign * c[J_A2X + 2]
-    ex, ey, ez = sign * c[J_EX], sign * c[J_EX + 1], sign * c[J_EX + 2]
-    s_low, s_high, t_low, t_high = c[J_SIN_LOW2], c[J_SIN_HIGH2], c[J_TAN_LOW1], c[J_TAN_HIGH1]
-    if not angles:
-        for p in range(SUB):
-            l0, l1, l2 = lv[p], lv[SUB + p], lv[2 * SUB + p]
-            rdx, rdy, rdz, _, _, _ = lever_arm(s, p, dpx, dpy, dpz, 0.0, 0.0, 0.0)  # R d0'
-            bad = (l0 * d0x + l1 * d0y + l2 * d0z < cos_base) | (l0 * rdx + l1 * rdy + l2 * rdz < cos_platform)
-            s[U_ * SUB + p] += 1.0 if bad else 0.0
-        return
-    for p in range(SUB):
-        l0, l1, l2 = lv[p], lv[SUB + p], lv[2 * SUB + p]
-        rdx, rdy, rdz, _, _, _ = lever_arm(s, p, dpx, dpy, dpz, 0.0, 0.0, 0.0)
-        bad = (l0 * d0x + l1 * d0y + l2 * d0z < cos_base) | (l0 * rdx + l1 * rdy + l2 * rdz < cos_platform)
-        turn, across, along = l0 * a1x + l1 * a1y + l2 * a1z, l0 * a2x + l1 * a2y + l2 * a2z, l0 * ex + l1 * ey + l2 * ez
-        bad |= (turn < s_low) | (turn > s_high) | (along <= 0.0) | (across < t_low * along) | (across > t_high * along)
-        s[U_ * SUB + p] += 1.0 if bad else 0.0
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)

@@ -35,6 +35,7 @@ from .primitives import (
     U_,
     accumulate,
     accumulate_pair,
+    add_joint_ranges,
     leg_constants,
     limb_line,
     load_poses,
@@ -102,8 +103,13 @@ def add_flexure_leg(s, lv, legs, i, inv_l):
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, start, stop):
-    """Evaluate poses start..stop-1 into the output arrays; ``legs`` with the flexure columns from ``C_FLEXURE`` on."""
+def evaluate_range(
+    poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges, start, stop
+):  # fmt: skip
+    """Evaluate poses start..stop-1 into the output arrays; ``legs`` with the flexure columns from ``C_FLEXURE`` on.
+
+    ``joints``, ``ranges``: the joint ranges as in :func:`.compiled.evaluate_range`.
+    """
     n_limb = legs.shape[0]
     s = np.empty(N_SEG * SUB)
     ln = np.empty(7 * n_limb * SUB)
@@ -113,20 +119,25 @@ def evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, 
         load_poses(s, poses, first, m)
         for i in range(n_limb):
             add_flexure_leg(s, ln[7 * i * SUB : (7 * i + 7) * SUB], legs, i, inv_l)
+            if ranges > 0:
+                add_joint_ranges(s, ln[7 * i * SUB : (7 * i + 7) * SUB], joints, i, ranges > 1)
         solve_block(s, w0, w1, w2, w3, w4, w5, max_condition)
         store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, kout, forces, cond, status)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def serial(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status):
+def serial(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges):
     """Evaluate every pose on the calling thread."""
-    evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, 0, poses.shape[0])
+    n = poses.shape[0]
+    evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges, 0, n)
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
-def parallel(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status):
+def parallel(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges):
     """Evaluate every pose, blocks of BLOCK poses spread over numba's threads."""
     n = poses.shape[0]
     for b in numba.prange((n + BLOCK - 1) // BLOCK):
         stop = min(n, (b + 1) * BLOCK)
-        evaluate_range(poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, b * BLOCK, stop)
+        evaluate_range(
+            poses, legs, inv_l, w_scaled, max_condition, want_k, want_f, vwi, defl, kout, forces, cond, status, joints, ranges, b * BLOCK, stop
+        )  # fmt: skip

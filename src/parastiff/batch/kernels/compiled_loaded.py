@@ -46,6 +46,7 @@ from .primitives import (
     U_,
     accumulate,
     accumulate_pair,
+    add_joint_ranges,
     inverse_apply,
     inverse_factor,
     inverse_trace,
@@ -420,7 +421,9 @@ def _store(s, ln, first, m, n_limb, want_k, out_k, out_t, out_sf, out_d, status)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
-def _body(poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, outputs, start, stop):
+def _body(
+    poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, outputs, joints, ranges, start, stop
+):
     """Poses start..stop-1, sub-block by sub-block (module docstring); ``outputs`` = (out_k, out_t, out_sf, out_d, status)."""
     out_k, out_t, out_sf, out_d, status = outputs
     n_limb = legs.shape[0]
@@ -433,6 +436,9 @@ def _body(poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mas
         _start(s, wrench, gravity, platform_mass, platform_com)
         for i in range(0, n_limb, 2):
             _first_pass(s, ln, legs, i, i + 1 < n_limb, inv_l, gx, gy, gz)
+        if ranges > 0:  # the joint ranges on the directions s of the first pass: a pose outside is unreachable
+            for i in range(n_limb):
+                add_joint_ranges(s, ln[LEG * i * SUB : LEG * (i + 1) * SUB], joints, i, ranges > 1)
         _balance(s, inv_l, max_condition)
         for i in range(n_limb):
             _second_pass(s, ln, i)
@@ -443,16 +449,34 @@ def _body(poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mas
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy", fastmath=FAST_MATH)
 def evaluate(
-    poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, out_k, out_t, out_sf, out_d, status
-):
+    poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, out_k, out_t, out_sf, out_d, status,
+    joints, ranges,
+):  # fmt: skip
     """Every pose of ``poses`` (N x 6), blocks of :data:`BLOCK` poses in parallel.
 
     ``legs``: the per-leg constants (n x ``N_LOADED_LEG``, the columns of :mod:`.layout`); ``cheb``: n x (degree + 1)
-    Chebyshev coefficients of f [N m^2]; ``out_k`` is written only when ``want_k``.
+    Chebyshev coefficients of f [N m^2]; ``out_k`` is written only when ``want_k``; ``joints``,
+    ``ranges``: the joint ranges as in :func:`.compiled.evaluate_range`.
     """
     n = poses.shape[0]
     blocks = (n + BLOCK - 1) // BLOCK
     for b in numba.prange(blocks):
         outputs = (out_k, out_t, out_sf, out_d, status)
         stop = min(n, (b + 1) * BLOCK)
-        _body(poses, legs, cheb, inv_l, max_condition, wrench, gravity, platform_mass, platform_com, want_k, outputs, b * BLOCK, stop)
+        _body(
+            poses,
+            legs,
+            cheb,
+            inv_l,
+            max_condition,
+            wrench,
+            gravity,
+            platform_mass,
+            platform_com,
+            want_k,
+            outputs,
+            joints,
+            ranges,
+            b * BLOCK,
+            stop,
+        )

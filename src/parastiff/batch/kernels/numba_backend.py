@@ -162,14 +162,9 @@ def evaluate_numba(
     if not poses.flags.writeable:  # numba would compile another specialisation for read-only input
         poses = poses.copy()
     kernel: Any = compiled.parallel if parallel else compiled.serial
-    extra: tuple[Any, ...] = ()
+    extra = kernel_joint_ranges(geometry)
     if geometry.flexure is None:
         legs = leg_table(geometry)
-        joints, ranges = np.zeros((1, N_JOINT_COLUMNS)), 0
-        if in_kernel_joint_ranges(geometry):
-            joints = joint_table(geometry.joint_ranges, geometry.base_points, geometry.platform_points)
-            ranges = 2 if geometry.joint_ranges.angles else 1
-        extra = (joints, ranges)
     else:  # legs that carry moments: the kernel of compiled_flexure, their flexure rows beside the constants
         from . import compiled_flexure as flexure
 
@@ -196,6 +191,14 @@ def evaluate_numba(
 
 
 def in_kernel_joint_ranges(geometry: Any) -> bool:
-    """Whether the stiffness kernel checks the joint ranges itself (two-force legs, ranges whose limits compare through sin and tan)."""
+    """Whether the compiled kernels check the joint ranges themselves (ranges whose limits compare through sin and tan)."""
     ranges = geometry.joint_ranges
-    return ranges is not None and geometry.flexure is None and (not ranges.angles or algebraic(ranges))
+    return ranges is not None and (not ranges.angles or algebraic(ranges))
+
+
+def kernel_joint_ranges(geometry: Any) -> tuple[np.ndarray, int]:
+    """The kernels' last two arguments: the joint table (:func:`~..joint_ranges.joint_table`) and 0 (none), 1 (cones) or 2 (cones and limits)."""
+    if not in_kernel_joint_ranges(geometry):
+        return np.zeros((1, N_JOINT_COLUMNS)), 0
+    ranges = geometry.joint_ranges
+    return joint_table(ranges, geometry.base_points, geometry.platform_points), 2 if ranges.angles else 1

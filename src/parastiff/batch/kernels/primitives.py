@@ -30,6 +30,19 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from ..joint_ranges import (
+    J_A1X,
+    J_A2X,
+    J_COS_BASE,
+    J_COS_PLATFORM,
+    J_D0X,
+    J_DPX,
+    J_EX,
+    J_SIN_HIGH2,
+    J_SIN_LOW2,
+    J_TAN_HIGH1,
+    J_TAN_LOW1,
+)
 from .layout import C_AX, C_AY, C_AZ, C_BX, C_BY, C_BZ, C_HI, C_LO, C_OFF, C_RIG, C_SLOPE
 from .numba_backend import select_threading_layer
 from .status import NONFINITE, OK, SINGULAR, UNDECIDED, UNREACHABLE
@@ -436,3 +449,35 @@ def store_outputs(s, ln, first, m, n_limb, inv_l, want_k, want_f, vwi, defl, kou
                 for r in range(6):
                     t += ln[o + r * SUB + p] * s[(D_ + r) * SUB + p]
                 forces[first + p, i] = ln[o + 6 * SUB + p] * t
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
+def add_joint_ranges(s, lv, joints, i, angles):
+    """Leg i's joint ranges for every pose of the sub-block, from its stored direction s = $'[0:3]: 1 into the stroke counter where one is left.
+
+    The comparisons of :mod:`..joint_ranges` on the unit direction (every kernel keeps it in ``lv``): s.d0 >= cos(cone),
+    s.(R d0') >= cos(cone'), and for the base joint's limits sin(low2) <= s s.a1 <= sin(high2),
+    s.e > 0, tan(low1) s.e <= -s s.a2 <= tan(high1) s.e.
+    """
+    c = joints[i]
+    d0x, d0y, d0z, cos_base = c[J_D0X], c[J_D0X + 1], c[J_D0X + 2], c[J_COS_BASE]
+    dpx, dpy, dpz, cos_platform = c[J_DPX], c[J_DPX + 1], c[J_DPX + 2], c[J_COS_PLATFORM]
+    sign = 1.0 if c[J_EX] * d0x + c[J_EX + 1] * d0y + c[J_EX + 2] * d0z >= 0.0 else -1.0
+    a1x, a1y, a1z = sign * c[J_A1X], sign * c[J_A1X + 1], sign * c[J_A1X + 2]
+    a2x, a2y, a2z = -sign * c[J_A2X], -sign * c[J_A2X + 1], -sign * c[J_A2X + 2]
+    ex, ey, ez = sign * c[J_EX], sign * c[J_EX + 1], sign * c[J_EX + 2]
+    s_low, s_high, t_low, t_high = c[J_SIN_LOW2], c[J_SIN_HIGH2], c[J_TAN_LOW1], c[J_TAN_HIGH1]
+    if not angles:
+        for p in range(SUB):
+            l0, l1, l2 = lv[p], lv[SUB + p], lv[2 * SUB + p]
+            rdx, rdy, rdz, _, _, _ = lever_arm(s, p, dpx, dpy, dpz, 0.0, 0.0, 0.0)  # R d0'
+            bad = (l0 * d0x + l1 * d0y + l2 * d0z < cos_base) | (l0 * rdx + l1 * rdy + l2 * rdz < cos_platform)
+            s[U_ * SUB + p] += 1.0 if bad else 0.0
+        return
+    for p in range(SUB):
+        l0, l1, l2 = lv[p], lv[SUB + p], lv[2 * SUB + p]
+        rdx, rdy, rdz, _, _, _ = lever_arm(s, p, dpx, dpy, dpz, 0.0, 0.0, 0.0)
+        bad = (l0 * d0x + l1 * d0y + l2 * d0z < cos_base) | (l0 * rdx + l1 * rdy + l2 * rdz < cos_platform)
+        turn, across, along = l0 * a1x + l1 * a1y + l2 * a1z, l0 * a2x + l1 * a2y + l2 * a2z, l0 * ex + l1 * ey + l2 * ez
+        bad |= (turn < s_low) | (turn > s_high) | (along <= 0.0) | (across < t_low * along) | (across > t_high * along)
+        s[U_ * SUB + p] += 1.0 if bad else 0.0
