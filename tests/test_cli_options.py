@@ -130,3 +130,27 @@ def test_sweep_option_errors_are_one_line(capsys, argv, message):
     code, _, err = run(capsys, "sweep", *argv, *SWEEP_AXIS)
     assert code == 2
     assert message in err and err.count("\n") == 1
+
+
+def test_info_says_by_how_much_joint_axes_miss_and_that_they_were_idealised(tmp_path, capsys, ups_text):
+    # leg1's U joint moved 2e-7 m along its second axis: within the default tolerance (1e-6 of the
+    # mechanism's size), analysed as an ideal U; info names the miss (to rounding: 1e-12 m) and the tolerance.
+    import json
+
+    text = ups_text.replace(
+        '<child link="leg1_tube"/>\n    <origin rpy="0 0 0" xyz="0 0 0"/>',
+        '<child link="leg1_tube"/>\n    <origin rpy="0 0 0" xyz="0 0 2e-07"/>',
+        1,
+    )
+    assert text != ups_text
+    urdf = tmp_path / "near.urdf"
+    urdf.write_text(text, encoding="utf-8")
+    assert main(["info", str(urdf), "--json"]) == 0
+    limbs = json.loads(capsys.readouterr().out)["limbs"]
+    assert abs(limbs[0]["axis_miss"] - 2e-7) < 1e-12 and limbs[0]["axis_tolerance"] > 2e-7
+    assert max(limb["axis_miss"] for limb in limbs[1:]) < 1e-12  # rounding of the file's numbers
+    assert main(["info", str(urdf)]) == 0
+    out = capsys.readouterr().out
+    assert "joint axes: in 1 of 6 limbs the revolute axes of a U or S joint miss each other (most: leg1, 2e-07 m" in out
+    assert main(["info", "paper_6sps"]) == 0
+    assert "joint axes:" not in capsys.readouterr().out  # the built-in models' axes meet exactly

@@ -303,7 +303,12 @@ class Mechanism:
         return frequencies_many(self, poses, payload, **options)
 
     def info(self) -> dict[str, Any]:
-        """Summary of the mechanism: limbs, types, joints, mobility (JSON-ready)."""
+        """Summary of the mechanism: limbs, types, joints, mobility (JSON-ready).
+
+        Per limb, ``axis_miss`` [m] is the largest distance by which the revolute axes of one of
+        its U or S joints miss each other in the file, and ``axis_tolerance`` [m] the distance
+        within which they were taken to meet (the joint analysed as ideal).
+        """
         return {
             "name": self.name,
             "source": self.source,
@@ -327,6 +332,8 @@ class Mechanism:
                     "area": None if limb.rod is None else limb.rod.area,
                     "young": None if limb.rod is None else limb.rod.young,
                     "leg": [leg_component_record(c) for c in limb.leg.components],
+                    "axis_miss": max((g.miss for g in limb.groups), default=0.0),
+                    "axis_tolerance": max((g.tolerance for g in limb.groups), default=0.0),
                 }
                 for limb in self.limbs
             ],

@@ -15,6 +15,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(handler=run)
 
 
+ROUNDING_MISS = 1e-12
+"""[m] axes that miss each other by less (a picometre: the rounding of the file's numbers) are said to meet."""
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
     from ... import load
@@ -38,6 +42,14 @@ def run(args: argparse.Namespace) -> int:
         closure = f"closure {limb['closure']}" if limb["closure"] else "carries the platform"
         print(f"  {limb['name']:<8} {limb['type']:<4} home length {limb['home_length']:.4g} m, {stroke}, {closure}: {joints}")
     print("  (* = actuated joint; roles: U universal, S spherical, P prismatic)")
+    misses = [limb for limb in info["limbs"] if limb["axis_miss"] > ROUNDING_MISS]
+    if misses:
+        worst = max(misses, key=lambda limb: limb["axis_miss"])
+        print(
+            f"joint axes: in {len(misses)} of {len(info['limbs'])} limbs the revolute axes of a U or S joint miss each other "
+            f"(most: {worst['name']}, {worst['axis_miss']:.3g} m, within the tolerance {worst['axis_tolerance']:.3g} m): "
+            "analysed as ideal joints"
+        )
     if info["singular_design"]:
         print(
             f"design: singular everywhere: the limbs' wrench systems together have rank {info['design_rank']} < 6 "
