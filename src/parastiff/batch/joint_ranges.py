@@ -24,7 +24,6 @@ Angles are compared with a slack of :data:`ANGLE_TOLERANCE`.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 from numpy.typing import NDArray
@@ -166,7 +165,7 @@ def algebraic(ranges: JointRanges) -> bool:
 
 
 def joint_table(ranges: JointRanges, base_points: Array, platform_points: Array) -> Array:
-    """The compiled check's per-leg table (columns ``J_*``) for ranges whose limits are :func:`algebraic`."""
+    """The compiled kernels' per-leg joint table (columns ``J_*``) for ranges whose limits are :func:`algebraic`."""
     n = base_points.shape[0]
     out = np.empty((n, N_JOINT_COLUMNS))
     out[:, J_BX : J_BZ + 1], out[:, J_AX : J_AZ + 1] = platform_points, base_points
@@ -188,65 +187,44 @@ def joint_table(ranges: JointRanges, base_points: Array, platform_points: Array)
 
 @dataclass(frozen=True, eq=False)
 class OnePoseCheck:
-    """The comparisons of :func:`outside` for one pose, arranged for two small products (plain numpy).
+    """The comparisons of :func:`outside` for one pose, on Python floats (quicker than numpy for a handful of legs).
 
     ``outside_one`` is the quick test the single-pose path runs on every pose; only a pose it
     flags is looked at with :func:`first_outside` (the angles themselves, for the message).
 
     Attributes:
-        axes: n x 4 x 3 per leg: the base cone's axis d0, s a1, -s a2 and e (base frame).
-        platform_axes: n x 3, the platform cone's axis (platform frame).
-        low, high: n x 4 bounds of (u.d0, s u.a1, -s u.a2, u.e) as multiples of L (the first
-            three) and of u.e (the third): cos(cone), sin and tan of the limits (+-inf: none).
-        cos_platform: n, cos of the platform cone (-2: none).
+        rows: per leg, d0, s a1, -s a2, e (base frame), d0' (platform frame), cos of both cones
+            (-2: none), sin of t2's limits and tan of t1's (+-inf: none); from :func:`joint_table`.
         angles: whether the base joints' limits are checked.
 
     """
 
-    axes: Array
-    platform_axes: Array
-    low: Array
-    high: Array
-    cos_platform: Array
+    rows: tuple[tuple[float, ...], ...]
     angles: bool
 
     @classmethod
     def of(cls, ranges: JointRanges, base_points: Array, platform_points: Array) -> OnePoseCheck:
         """The check of ``ranges`` (angle limits compared through sin and tan: :func:`algebraic` ranges only)."""
-        t = joint_table(ranges, base_points, platform_points)
-        n = t.shape[0]
-        e = t[:, J_EX : J_EZ + 1]
-        sign = np.sign(np.einsum("ij,ij->i", e, t[:, J_D0X : J_D0Z + 1]))[:, None]
-        axes = np.stack([t[:, J_D0X : J_D0Z + 1], sign * t[:, J_A1X : J_A1Z + 1], -sign * t[:, J_A2X : J_A2Z + 1], sign * e], axis=1)
-        low = np.stack([t[:, J_COS_BASE], t[:, J_SIN_LOW2], t[:, J_TAN_LOW1], np.zeros(n)], axis=1)
-        high = np.stack([np.full(n, np.inf), t[:, J_SIN_HIGH2], t[:, J_TAN_HIGH1], np.full(n, np.inf)], axis=1)
-        return cls(
-            read_only(axes),
-            read_only(t[:, J_DPX : J_DPZ + 1]),
-            read_only(low),
-            read_only(high),
-            read_only(t[:, J_COS_PLATFORM]),
-            ranges.angles,
-        )
-
-    @cached_property
-    def _rows(self) -> list[tuple[float, ...]]:
-        """Per leg, as Python floats: d0, s a1, -s a2, e, d0', cos(cone), cos(cone'), sin and tan bounds."""
         rows = []
-        for i in range(self.axes.shape[0]):
+        for c in joint_table(ranges, base_points, platform_points).tolist():
+            e = c[J_EX : J_EZ + 1]
+            sign = 1.0 if e[0] * c[J_D0X] + e[1] * c[J_D0X + 1] + e[2] * c[J_D0X + 2] >= 0.0 else -1.0
             rows.append(
                 (
-                    *self.axes[i].ravel().tolist(),
-                    *self.platform_axes[i].tolist(),
-                    float(self.low[i, 0]),
-                    float(self.cos_platform[i]),
-                    float(self.low[i, 1]),
-                    float(self.high[i, 1]),
-                    float(self.low[i, 2]),
-                    float(self.high[i, 2]),
+                    *c[J_D0X : J_D0Z + 1],
+                    *(sign * v for v in c[J_A1X : J_A1Z + 1]),
+                    *(-sign * v for v in c[J_A2X : J_A2Z + 1]),
+                    *(sign * v for v in e),
+                    *c[J_DPX : J_DPZ + 1],
+                    c[J_COS_BASE],
+                    c[J_COS_PLATFORM],
+                    c[J_SIN_LOW2],
+                    c[J_SIN_HIGH2],
+                    c[J_TAN_LOW1],
+                    c[J_TAN_HIGH1],
                 )
             )
-        return rows
+        return cls(tuple(rows), ranges.angles)
 
     def outside_one(self, rotation: Array, legs: Array, lengths: Array) -> bool:
         """Whether a joint leaves its range at platform orientation ``rotation`` with legs A_i -> B_i ``legs`` (n x 3) [m] of ``lengths``.
@@ -254,7 +232,7 @@ class OnePoseCheck:
         On Python floats: for a handful of legs that is quicker than numpy's small products.
         """
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation.tolist()
-        for (ux, uy, uz), length, row in zip(legs.tolist(), lengths.tolist(), self._rows, strict=True):
+        for (ux, uy, uz), length, row in zip(legs.tolist(), lengths.tolist(), self.rows, strict=True):
             (d0x, d0y, d0z, a1x, a1y, a1z, a2x, a2y, a2z, ex, ey, ez, px, py, pz, cos_base, cos_platform, s_low, s_high, t_low, t_high) = (
                 row
             )

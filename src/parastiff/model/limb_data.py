@@ -112,6 +112,20 @@ def number(value: Any, key: str, what: str, dimension: str | None = None) -> flo
     return value_si
 
 
+CONE_KEYS = ("base_cone", "platform_cone")
+"""A limb's joint ranges (cones at its two ends), the same key in both file forms."""
+
+
+def cones(values: Mapping[str, Any], what: str = "") -> dict[str, float]:
+    """The cones [rad] ``values`` gives (a number in rad or an angle quantity), by key; ``what`` prefixes the key in messages.
+
+    Raises:
+        InvalidInputError: a value that is not an angle.
+
+    """
+    return {key: parse_quantity(values[key], "angle", f"{what}{key}") for key in CONE_KEYS if values.get(key) is not None}
+
+
 def direct_leg(value: Any, what: str) -> LegModel:
     """The leg of a limb given by its axial stiffness [N/m] (a number or e.g. ``"20 N/um"``)."""
     return LegModel.direct(number(value, "axial", what))

@@ -50,7 +50,7 @@ from typing import Any
 from ..errors import InvalidInputError, ModelFormatError
 from ..stiffness.legs import Component
 from ..validation import quoted
-from .limb_data import COMPONENT_KINDS, choose_form, component, components_leg, direct_leg
+from .limb_data import COMPONENT_KINDS, CONE_KEYS, choose_form, component, components_leg, cones, direct_leg
 from .limits import AREA_RANGE, DIAMETER_RANGE, MAX_LENGTH, MODULUS_RANGE, STRENGTH_RANGE, check_toml_depth, read_model_text, shown_path
 from .quantities import parse_quantity
 from .spec import (
@@ -79,8 +79,7 @@ LIMB_KEYS = (
     "area",
     "stiffness",
     "component",
-    "base_cone",
-    "platform_cone",
+    *CONE_KEYS,
 )
 
 
@@ -221,13 +220,10 @@ def _limb(table: dict[str, Any], index: int, source: str) -> LimbSpec:
             material, section = _rod(table, source, where)
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
-    cones = {}
-    for end in ("base_cone", "platform_cone"):
-        if end in table:
-            try:
-                cones[end] = parse_quantity(table[end], "angle", end)
-            except InvalidInputError as exc:
-                raise ModelFormatError(f"{source}: {where}: {exc}") from exc
+    try:
+        ranges = cones(table)
+    except InvalidInputError as exc:
+        raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
         return LimbSpec(
             name=_text(table["name"], source, f"{where} name"),
@@ -238,7 +234,7 @@ def _limb(table: dict[str, Any], index: int, source: str) -> LimbSpec:
             where=where,
             leg=leg,  # type: ignore[arg-type]  # None: the rod of material and section
             form=form,
-            **cones,
+            **ranges,
         )
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {exc}") from exc

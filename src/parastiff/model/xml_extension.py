@@ -20,7 +20,7 @@ import defusedxml.ElementTree as SafeET
 from ..errors import InvalidInputError, ModelFormatError
 from ..stiffness.legs import Component, LegModel
 from ..validation import quoted
-from .limb_data import COMPONENT_KINDS, choose_form, component, components_leg, direct_leg
+from .limb_data import COMPONENT_KINDS, choose_form, component, components_leg, cones, direct_leg
 from .limits import (
     AREA_RANGE,
     DIAMETER_RANGE,
@@ -271,14 +271,10 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
             material, section = _rod(el, source, where)
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
-    cones = {}
-    for end in ("base_cone", "platform_cone"):
-        text = el.get(end)
-        if text is not None:
-            try:
-                cones[end] = parse_quantity(text, "angle", f"attribute {end}")
-            except InvalidInputError as exc:
-                raise ModelFormatError(f"{source}: {where}: {exc}") from exc
+    try:
+        ranges = cones(el.attrib, "attribute ")
+    except InvalidInputError as exc:
+        raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
         return LimbSpec(
             name=name,
@@ -289,7 +285,7 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
             where=where,
             leg=leg,  # type: ignore[arg-type]  # None: the rod of material and section
             form=form,
-            **cones,
+            **ranges,
         )
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {exc}") from exc
