@@ -76,12 +76,10 @@ def test_loops_that_cannot_be_assembled_are_refused_with_every_gap(all_mechs):
     assert set(refused.value.gaps) == {"us1_s", "ups1_s", "us2_s", "ups2_s", "us3_s", "ups3_s"}
 
 
-def test_limb_that_is_neither_us_nor_ups(ups_text):
-    # Turn leg2's universal joint into a single revolute joint: R-P-S.
-    text = ups_text.replace('<joint name="leg2_u2" type="revolute">', '<joint name="leg2_u2" type="fixed">', 1)
-    with pytest.raises(
-        parastiff.LimbTypeError, match=r"limb leg2: its joints leg2_u1 \(revolute\), leg2_p \(prismatic\) \+ spherical closure form RPS"
-    ):
+def test_a_leg_with_two_prismatic_joints_is_refused(ups_text):
+    # Turn leg2's second U revolute into a slide: U-P-P-S has two prismatic joints and no single actuator.
+    text = ups_text.replace('<joint name="leg2_u2" type="revolute">', '<joint name="leg2_u2" type="prismatic">', 1)
+    with pytest.raises(parastiff.LimbTypeError, match=r"limb leg2: its joints form R-P-P-S with 2 prismatic joints \(leg2_u2, leg2_p\)"):
         load_mechanism_from_string(text)
 
 

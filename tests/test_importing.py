@@ -10,6 +10,7 @@ in tests/test_foreign_descriptions.py.
 
 from __future__ import annotations
 
+import math
 import re
 import subprocess
 import sys
@@ -87,9 +88,9 @@ def test_legs_only_with_a_created_platform_gives_the_original_stiffness(tmp_path
 
 
 # 2. Joint axes that meet only to CAD rounding.
-def test_axes_that_miss_by_cad_rounding_meet_and_a_larger_miss_is_refused_with_the_distance(ups_text, ups_k):
-    # leg1's second U axis moved 2e-7 m off the first: within 1e-6 x the largest joint-origin
-    # distance (~0.5 m), so still a U joint; the geometry moves by 2e-7 m, K by ~1e-6 relative.
+def test_axes_that_miss_by_cad_rounding_meet_and_a_larger_miss_is_a_general_leg(ups_text, ups_k):
+    # leg1's second U axis moved 2e-6 m off the first: within 1e-5 x the largest joint-origin
+    # distance (~0.5 m), so still a U joint; the geometry moves by 2e-6 m, K by ~1e-5 relative.
     def shifted(offset: float) -> str:
         return ups_text.replace(
             '<child link="leg1_tube"/>\n    <origin rpy="0 0 0" xyz="0 0 0"/>',
@@ -98,13 +99,12 @@ def test_axes_that_miss_by_cad_rounding_meet_and_a_larger_miss_is_refused_with_t
         )
 
     assert shifted(1.0) != ups_text  # the joint is where the test expects it
-    near = parastiff.load_mechanism_from_string(shifted(2e-7))
+    near = parastiff.load_mechanism_from_string(shifted(2e-6))
     assert [limb.type for limb in near.limbs] == ["UPS"] * 6
-    assert relative(near.at(POSE).stiffness_matrix, ups_k) < 1e-5
-    with pytest.raises(
-        parastiff.LimbTypeError, match=r"limb leg1: .*axes of leg1_u1, leg1_u2 miss each other by 5e-05 m \(tolerance [0-9.e-]+ m\)"
-    ):
-        parastiff.load_mechanism_from_string(shifted(5e-5))
+    assert relative(near.at(POSE).stiffness_matrix, ups_k) < 1e-4
+    offset = parastiff.load_mechanism_from_string(shifted(5e-5))  # beyond it: the exact path, no setting needed
+    assert [limb.type for limb in offset.limbs] == ["2R-P-S"] + ["UPS"] * 5
+    assert math.isclose(offset.info()["limbs"][0]["axis_miss"], 5e-5, rel_tol=1e-6)
     tolerant = shifted(5e-5).replace("</robot>", '<joint_axes tolerance="1e-4"/></robot>')
     assert [limb.type for limb in parastiff.load_mechanism_from_string(tolerant).limbs] == ["UPS"] * 6
 

@@ -33,7 +33,7 @@ import pytest
 
 import parastiff
 from parastiff.cli.main import main
-from parastiff.errors import LimbTypeError, ModelFormatError, ModelRepairWarning, ModelTopologyError
+from parastiff.errors import ModelFormatError, ModelRepairWarning, ModelTopologyError
 from parastiff.importing.load import foreign_reader
 from parastiff.importing.mjcf import read
 
@@ -631,7 +631,7 @@ def rss_leg(i: int) -> str:
     )
 
 
-def test_an_rss_head_is_refused_naming_its_joints(tmp_path):
+def test_an_rss_head_on_a_shared_yaw_joint_is_refused_naming_it(tmp_path):
     path = tmp_path / "rss.xml"
     path.write_text(
         RSS.format(
@@ -644,11 +644,8 @@ def test_an_rss_head_is_refused_naming_its_joints(tmp_path):
     path.with_name("rss.parastiff.toml").write_text("\n".join(sidecar))
     description = read(path)  # the joint classes of the second <default> block are found
     assert [c.link1 for c in description.closures] == [f"rod{i}" for i in range(1, 6)]
-    with pytest.raises(
-        LimbTypeError,
-        match=r"limb leg6: its joints yaw \(revolute\), motor6 \(revolute\), ball6_x \(revolute\), .* form 8R, which is neither US nor UPS",
-    ):
-        load_quietly(path)
+    with pytest.raises(ModelTopologyError, match=r"joint 'yaw' is on the paths of both limbs 'leg6' and 'leg1'"):
+        load_quietly(path)  # one yaw joint turns every crank: no leg is a serial chain of its own
 
 
 def test_inertials_are_read_so_that_gravity_weighs_what_the_file_says():

@@ -32,7 +32,7 @@ import pytest
 
 import parastiff
 from parastiff.cli.main import main
-from parastiff.errors import LimbTypeError, ModelFormatError, ModelRepairWarning
+from parastiff.errors import ModelFormatError, ModelRepairWarning
 from parastiff.importing.sdf import read
 
 from .reference import rotation
@@ -300,41 +300,40 @@ def test_missing_include_is_refused_with_the_folders_searched(tmp_path, monkeypa
 # -- files that are not US/UPS mechanisms ----------------------------------------------------------
 
 
-def test_generator_stewart_with_revolute2_without_axis2_is_refused_as_not_sps():
-    """HadiYd's file: the base R + revolute2 and the top universal + R miss a common point by centimetres."""
+def test_generator_stewart_with_revolute2_without_axis2_loads_as_general_legs():
+    """HadiYd's file: the base R + revolute2 and the top universal + R miss a common point by centimetres (tests/test_general_legs.py checks K)."""
     description = read(HADIYD)
     notes = "\n".join(description.notes)
     assert "joints piston{1..6}_bottom_pitch_joint, piston{1..6}_top_pitch_joint: axis2 0 0 1 (default)" in notes
     assert "joints top_ball{1..6}_joint: axis2 ignored" in notes
     assert "the revolute loop joints top_ball{1..6}_joint moved into the tree" in notes
-    with pytest.raises(LimbTypeError) as error:
-        load(HADIYD)
-    message = str(error.value)
-    assert message.startswith("limb leg1: its joints bottom_ball1_joint (revolute), piston1_bottom_pitch_joint__axis1 (revolute),")
-    assert "form 3R-P-3R, which is neither US nor UPS" in message
-    assert "miss each other by 0.075 m" in message and "miss each other by 0.025 m" in message
+    mech = load(HADIYD)
+    assert [limb.type for limb in mech.limbs] == ["3R-P-3R"] * 6
+    misses = [g.miss for g in mech.limbs[0].groups if g.kind == "3R"]
+    assert np.allclose(misses, [0.075, 0.025], rtol=1e-9, atol=0)
 
 
-def test_u_p_u_legs_with_skew_axes_are_refused_saying_why():
+def test_u_p_u_legs_with_skew_axes_load_as_general_legs():
     """Ingram-style: a U whose two revolutes are 0.05 m apart along the leg at each end, and revolute loop joints."""
-    with pytest.raises(LimbTypeError) as error:
-        load(INGRAM)
-    message = str(error.value)
-    assert "lower_gimbal1_joint (revolute), ram1_lower_tilt_joint (revolute), ram1_slide_joint (prismatic)" in message
-    assert "form 2R-P-2R, which is neither US nor UPS" in message
-    assert "axes of lower_gimbal1_joint, ram1_lower_tilt_joint miss each other by 0.05 m" in message
+    mech = load(INGRAM)
+    assert [limb.type for limb in mech.limbs] == ["2R-P-2R"] * 6
+    names = [j.name for g in mech.limbs[0].groups for j in g.joints]
+    assert names[:3] == ["lower_gimbal1_joint", "ram1_lower_tilt_joint", "ram1_slide_joint"]
+    assert math.isclose(mech.limbs[0].groups[0].miss, 0.05, rel_tol=1e-9)
     notes = read(INGRAM).notes
     assert notes[0] == "dropped the malformed XML declaration '<? xml version=\"1.0\" ?>'"
 
 
-def test_rotary_stewart_is_refused_as_not_ups(capsys):
+def test_rotary_stewart_is_read_as_crank_ball_ball_legs_without_an_actuator(capsys):
+    """A crank and two balls (R-S-S); a revolute actuator is not modelled, so the legs transmit nothing: refused by name."""
+    mech = load(ROTARY)
+    assert [limb.type for limb in mech.limbs] == ["R-S-S"] * 6
     with pytest.raises(
-        LimbTypeError, match=r"limb leg1: its joints crank_joint_1 \(revolute\), distal_joint_1__x .* form 7R, which is neither US nor UPS"
+        parastiff.ModelTopologyError, match=r"limb leg1 \(R-S-S\) transmits no wrench: its joints leave the platform all six freedoms"
     ):
-        load(ROTARY)
-    assert main(["check", str(DRONE)]) == 1
-    out = capsys.readouterr().out
-    assert "rotary_stewart::crank_joint_1 (revolute)" in out and "neither US nor UPS" in out
+        _ = mech.home().stiffness_matrix
+    assert main(["analyze", str(DRONE)]) == 2
+    assert "transmits no wrench" in capsys.readouterr().err
 
 
 def test_sdf_1_4_include_with_pose_axes_in_the_model_frame():

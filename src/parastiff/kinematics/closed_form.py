@@ -22,10 +22,12 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from ..batch.two_axis import TwoAxisSolver
+from ..errors import ModelTopologyError
 from ..spatial import cross
 from .single_tip import SingleTip
 
 if TYPE_CHECKING:
+    from .joints import JointAxis
     from .limb import Limb
 
 Array = NDArray[np.float64]
@@ -231,12 +233,7 @@ class ClosedFormStart:
         rows: dict[str, list] = {k: [] for k in ("d", "x1", "x2", "i1", "i2", "ip")}
         for limb in limbs:
             home_dir = (home_rotation @ limb.platform_point_local + home_position - limb.base_point) / limb.home_length
-            base = limb.groups[0]
-            if base.kind == "S":  # keep the joint most aligned with the limb (its spin) at zero
-                chosen = sorted(int(i) for i in np.argsort([abs(j.direction @ home_dir) for j in base.joints])[:2])
-            else:
-                chosen = [0, 1]
-            first, second = base.joints[chosen[0]], base.joints[chosen[1]]
+            first, second = _pointing_joints(limb, home_dir)
             prismatic = limb.actuated_joint_id
             rows["d"].append(home_dir)
             rows["x1"].append(first.direction)
@@ -347,6 +344,29 @@ class ClosedFormStart:
         if reached and carrier_reached:
             i, j, k = tip.q_index
             q[i], q[j], q[k] = f1, f2, f3
+
+
+def _pointing_joints(limb: Limb, home_dir: Array) -> tuple[JointAxis, JointAxis]:
+    """The two revolute joints that turn the limb's direction A -> B in the closed form.
+
+    Those of a U; the two of an S least aligned with the limb (its spin stays at zero);
+    for a general leg, its first two revolutes of independent axes, which only start
+    Newton's method (a leg with one revolute names it twice: its start is rough).
+    """
+    base = limb.groups[0]
+    if base.kind == "U":
+        return base.joints[0], base.joints[1]
+    if base.kind == "S":
+        chosen = sorted(int(i) for i in np.argsort([abs(j.direction @ home_dir) for j in base.joints])[:2])
+        return base.joints[chosen[0]], base.joints[chosen[1]]
+    revolutes = [j for g in limb.groups for j in g.joints if j.kind == "R"]
+    for k, first in enumerate(revolutes):
+        for second in revolutes[k + 1 :]:
+            if np.linalg.norm(np.cross(first.direction, second.direction)) > 1e-6:
+                return first, second
+    if not revolutes:
+        raise ModelTopologyError(f"limb {limb.name}: a leg needs at least one revolute joint in the tree")
+    return revolutes[0], revolutes[0]
 
 
 def _pose_map(base_points: Array, local_points: Array, projection: Array) -> Array:

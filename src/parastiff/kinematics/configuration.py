@@ -20,6 +20,7 @@ from ..stiffness.reference_point import PLATFORM_REFERENCE_POINT, ReferencePoint
 from ..validation import finite_vector
 from .closure_gap import closure_gaps
 from .flexure_limbs import flexure_limb_sets
+from .general_limbs import general_limb_set, scale_on_actuator
 from .limb_batch import LimbBatch
 
 if TYPE_CHECKING:
@@ -188,10 +189,14 @@ class Configuration:
                     f"limbs {', '.join(bad)}: the wrench system changes at this pose (a singularity of the limb)", limbs=bad
                 )
             axis = b - a
-            if constraint.shape[2] == 1:
-                constraint = normalise_line_wrenches(constraint[:, :, 0], axis)[:, :, None]
-            if actuation.shape[2] == 1:
-                actuation = normalise_line_wrenches(actuation[:, :, 0], axis)[:, :, None]
+            if batch.general:  # the actuation wrench of a unit actuator force (or torque): w . t_a = 1
+                if actuation.shape[2] == 1 and batch.actuated_column is not None:
+                    actuation = scale_on_actuator(actuation[:, :, 0], twists[:, :, batch.actuated_column], axis)[:, :, None]
+            else:
+                if constraint.shape[2] == 1:
+                    constraint = normalise_line_wrenches(constraint[:, :, 0], axis)[:, :, None]
+                if actuation.shape[2] == 1:
+                    actuation = normalise_line_wrenches(actuation[:, :, 0], axis)[:, :, None]
             out.append(_BatchKinematics(batch, a, b, twists, constraint, actuation))
         return tuple(out)
 
@@ -236,7 +241,7 @@ class Configuration:
         out = []
         if mech.two_force_limbs is not None:
             out.append(mech.two_force_limbs.limb_set(self._two_force_platform_points, self.reference_point))
-        for bk in self._batches if mech.has_general_limbs else ():
+        for bk in self._batches if mech.needs_joint_twists else ():
             batch = bk.batch
             if batch.two_force:
                 continue
@@ -244,6 +249,9 @@ class Configuration:
                 out.extend(flexure_limb_sets(batch, bk.twists, bk.base_points, bk.platform_points, self.reference_point))
                 continue
             j = bk.wrench_systems
+            if batch.general:
+                out.append(general_limb_set(batch, j, bk.constraint.shape[2], bk.base_points, bk.platform_points, self.reference_point))
+                continue
             rods = tuple(limb.rod for limb in batch.limbs)
             for limb, rod in zip(batch.limbs, rods, strict=True):
                 if rod is None:
@@ -323,7 +331,7 @@ class Configuration:
         """:meth:`analyze` about the platform reference point."""
         mech = self.mechanism
         try:
-            if mech.two_force_limbs is not None and not mech.has_general_limbs:
+            if mech.two_force_limbs is not None and not mech.needs_joint_twists:
                 self._check_gimbal_lock()
                 return mech.two_force_limbs.analyze(
                     self._two_force_platform_points, self.reference_point, wrench, mech.characteristic_length, max_condition

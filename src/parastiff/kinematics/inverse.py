@@ -15,15 +15,16 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
+import pinocchio as pin
 from numpy.typing import NDArray
 
 from ..batch.closure import solve_leg_lengths
 from ..batch.joint_ranges import first_outside, within
 from ..conventions import CLOSURE_TOLERANCE, LENGTH_TOLERANCE, POSE_COORDINATES
-from ..errors import InconsistentPoseError, InvalidInputError, UnreachablePoseError
+from ..errors import ClosureFailedError, InconsistentPoseError, InvalidInputError, UnreachablePoseError
 from ..spatial import Pose, pose_features
 from .configuration import Configuration
-from .refine import newton_refine
+from .refine import newton_partial, newton_refine
 
 if TYPE_CHECKING:
     from .mechanism import Mechanism
@@ -46,6 +47,9 @@ def solve_at_pose(mech: Mechanism, values: Array, given: NDArray[np.bool_] | Non
 
     """
     full = given is None or bool(given.all())
+    if not full and mech.has_general_legs:
+        assert given is not None
+        return _partial_pose_of_general_legs(mech, values, given)
     if not full:
         assert given is not None
         values = complete_pose(mech, values, given)
@@ -60,9 +64,97 @@ def solve_at_pose(mech: Mechanism, values: Array, given: NDArray[np.bool_] | Non
     q = start.joint_coordinates(rotation, position, legs, lengths, projected)
     cfg = Configuration(mech, q, pose, copy=False)
     if cfg.pose_gap(targets, features) >= CLOSED_FORM_ACCEPTED:
-        cfg = Configuration(mech, newton_refine(mech, q, rotation, position), pose)
+        if mech.has_general_legs:
+            cfg = Configuration(mech, close_general_legs(mech, q, rotation, position), pose)
+        else:
+            cfg = Configuration(mech, newton_refine(mech, q, rotation, position), pose)
     check_joint_ranges(mech, cfg.q, rotation, legs, lengths)
+    if mech.has_general_legs:
+        check_general_joint_limits(mech, cfg.q)
     return cfg
+
+
+def _partial_pose_of_general_legs(mech: Mechanism, values: Array, given: NDArray[np.bool_]) -> Configuration:
+    """A partial pose of a mechanism with general legs: Newton on the joints and the pose coordinates not given, from home."""
+    if mech.free_flyer_id is None:
+        raise InvalidInputError(
+            f"{mech.name}: a partial pose of a platform carried by a limb with general legs is not solved; give all six coordinates"
+        )
+    q, pose = newton_partial(mech, pin.neutral(mech.model), values, given)
+    cfg = Configuration(mech, q, Pose(tuple(pose[:3].tolist()), tuple(pose[3:].tolist())))
+    check_general_joint_limits(mech, cfg.q)
+    return cfg
+
+
+CONTINUATION_STEPS = (4, 16)
+"""Pose steps from home tried in turn when Newton's method does not close general legs from the closed-form start."""
+
+
+def close_general_legs(mech: Mechanism, q: Array, rotation: Array, position: Array) -> Array:
+    """Newton on the closures from ``q``; failing that, along a path of poses from home (each step starting where the last closed).
+
+    The path runs straight in position and along the geodesic in rotation (R_home exp(s log(R_home^T R)), s from 0 to 1).
+
+    Raises:
+        ClosureFailedError: no path closes the loops.
+
+    """
+    try:
+        return newton_refine(mech, q, rotation, position)
+    except ClosureFailedError as first:
+        failure = first
+    home = mech.home_pose
+    home_rotation, home_position = home.rotation, np.asarray(home.position, dtype=np.float64)
+    turn = pin.log3(home_rotation.T @ rotation)
+    floating = mech.closed_form.floating
+    for steps in CONTINUATION_STEPS:
+        current = pin.neutral(mech.model)
+        try:
+            for s in np.linspace(0.0, 1.0, steps + 1)[1:]:
+                step_rotation, step_position = home_rotation @ pin.exp3(s * turn), home_position + s * (position - home_position)
+                if floating is not None:
+                    current[floating.q_start : floating.q_start + 7] = floating.coordinates(step_rotation, step_position)
+                current = newton_refine(mech, current, step_rotation, step_position)
+        except ClosureFailedError as exc:
+            failure = exc
+            continue
+        return current
+    if mech.mobility < 6:
+        raise InconsistentPoseError(
+            f"{mech.name} has {mech.mobility} DOF and this pose violates its legs' constraints (closure residual {failure.residual:.3g} m); "
+            "give only the coordinates the mechanism can move in and let the rest be solved"
+        )
+    raise failure
+
+
+def check_general_joint_limits(mech: Mechanism, q: Array) -> None:
+    """Raise when a joint of a general leg is outside its URDF limits at ``q`` (a slide outside its stroke, a revolute outside its range).
+
+    Raises:
+        UnreachablePoseError: naming the limb, the joint and its coordinate.
+
+    """
+    limits = mech.general_joint_limits
+    if not limits:
+        return
+    index, low, high = (np.array([r[k] for r in limits]) for k in (2, 4, 5))
+    values = np.asarray(q)[index.astype(np.intp)]
+    outside = (values < low - LENGTH_TOLERANCE) | (values > high + LENGTH_TOLERANCE)
+    if not outside.any():
+        return
+    k = int(np.flatnonzero(outside)[0])
+    limb_name, joint_name, _, kind, lower, upper = limits[k]
+    value = float(values[k])
+    if kind == "P":
+        raise UnreachablePoseError(
+            f"{mech.name}: limb {limb_name}'s prismatic joint {joint_name} would be at {value:.6g} m, outside its stroke [{lower:.6g}, {upper:.6g}] m",
+            limb=limb_name,
+        )
+    raise UnreachablePoseError(
+        f"{mech.name}: limb {limb_name}'s joint {joint_name} would be at {math.degrees(value):.4g} deg, "
+        f"outside its range [{math.degrees(lower):.4g}, {math.degrees(upper):.4g}] deg",
+        limb=limb_name,
+    )
 
 
 def check_joint_ranges(mech: Mechanism, q: Array, rotation: Array, legs: Array, lengths: Array) -> None:

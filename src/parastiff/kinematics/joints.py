@@ -110,6 +110,19 @@ def common_point(axes: tuple[JointAxis, ...]) -> tuple[NDArray[np.float64], floa
     return point, distance
 
 
+def group_point(group: JointGroup) -> NDArray[np.float64]:
+    """The point [m] that stands for a joint group.
+
+    The centre of a U or S, else the least-squares point of a run of revolute axes that miss
+    each other (of one axis: its origin), or a slide's origin.
+    """
+    if group.centre is not None:
+        return group.centre
+    if len(group.joints) == 1:
+        return group.joints[0].point
+    return common_point(group.joints)[0]
+
+
 def group_joints(axes: list[JointAxis], tolerance: float) -> list[JointGroup]:
     """Group a base-to-tip list of joint axes: runs of revolute joints become U or S.
 
@@ -138,14 +151,44 @@ def group_joints(axes: list[JointAxis], tolerance: float) -> list[JointGroup]:
 
 
 def _revolute_groups(run: tuple[JointAxis, ...], tolerance: float) -> list[JointGroup]:
-    if len(run) in (2, 3):
-        centre, distance = common_point(run)
-        distance *= 2.0
-        directions = np.array([a.direction for a in run])
-        independent = np.linalg.matrix_rank(directions, tol=1e-6) == len(run)
-        if distance <= tolerance and independent:
-            return [JointGroup("U" if len(run) == 2 else "S", run, centre, distance, tolerance)]
-        return [JointGroup(f"{len(run)}R", run, None, distance if independent else float("inf"), tolerance)]
+    """A run of revolute joints as joint groups.
+
+    A run of two or three is one U or S when its axes meet, else one "2R" or "3R" group (an
+    offset Cardan, a ball of offset axes); a longer run is cut, from the base, into S and U
+    joints where consecutive axes meet and lone R joints elsewhere (a crank, then a ball and
+    a ball: R, S, S).
+    """
     if len(run) == 1:
         return [JointGroup("R", run, None)]
-    return [JointGroup(f"{len(run)}R", run, None)]
+    if len(run) in (2, 3):
+        return [_meeting_group(run, tolerance) or _offset_group(run, tolerance)]
+    groups: list[JointGroup] = []
+    start = 0
+    while start < len(run):
+        for size in (3, 2):
+            group = _meeting_group(run[start : start + size], tolerance) if start + size <= len(run) else None
+            if group is not None:
+                break
+        else:
+            group = JointGroup("R", run[start : start + 1], None)
+        groups.append(group)
+        start += len(group.joints)
+    return groups
+
+
+def _meeting_group(run: tuple[JointAxis, ...], tolerance: float) -> JointGroup | None:
+    """A U (two joints) or S (three) when the axes of ``run`` are independent and meet within ``tolerance`` [m], else None."""
+    centre, distance = common_point(run)
+    distance *= 2.0
+    directions = np.array([a.direction for a in run])
+    if distance <= tolerance and np.linalg.matrix_rank(directions, tol=1e-6) == len(run):
+        return JointGroup("U" if len(run) == 2 else "S", run, centre, distance, tolerance)
+    return None
+
+
+def _offset_group(run: tuple[JointAxis, ...], tolerance: float) -> JointGroup:
+    """A run of two or three revolutes whose axes miss each other: "2R" or "3R", with the miss (inf for dependent axes)."""
+    _, distance = common_point(run)
+    directions = np.array([a.direction for a in run])
+    independent = np.linalg.matrix_rank(directions, tol=1e-6) == len(run)
+    return JointGroup(f"{len(run)}R", run, None, 2.0 * distance if independent else float("inf"), tolerance)

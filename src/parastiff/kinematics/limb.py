@@ -13,8 +13,10 @@ from ..stiffness.legs import LegModel
 from .joints import JointGroup
 
 SUPPORTED_TYPES = ("US", "UPS", "SS", "SPS")
-"""Limb types parastiff analyses: a universal or spherical base joint, an optional
-actuated prismatic joint, and a spherical platform joint (closure or in the tree)."""
+"""The ideal limb types: a universal or spherical base joint, an optional actuated
+prismatic joint, and a spherical platform joint (closure or in the tree), whose axes
+meet: two-force members. Any other serial chain of revolute and prismatic joints is
+a general leg (:attr:`Limb.general`), named by its joint groups ("2R-P-S", "3R-P-3R")."""
 
 
 @dataclass(frozen=True)
@@ -51,6 +53,11 @@ class Limb:
     fixed_closure: bool = False
     base_cone: float | None = None
     platform_cone: float | None = None
+
+    @property
+    def general(self) -> bool:
+        """Whether the limb is a general serial leg (not US, UPS, SS or SPS): its wrench system comes from its joint twists alone."""
+        return self.type not in SUPPORTED_TYPES
 
     @property
     def flexure(self) -> bool:
@@ -99,6 +106,11 @@ class Limb:
 def infer_limb_type(name: str, groups: list[JointGroup], closed_by_sphere: bool) -> str:
     """Name the limb type from its joint groups, or raise :class:`LimbTypeError`.
 
+    US, UPS, SS and SPS (ideal joints) are named by their letters; any other chain is a
+    general leg named by its groups joined with "-" ("2R-P-S": two revolutes whose axes
+    miss each other, a slide, a spherical closure). A leg takes at most one prismatic
+    joint, its actuator.
+
     Args:
         name: limb name for the message.
         groups: the limb's tree joints, grouped, base to tip.
@@ -109,18 +121,10 @@ def infer_limb_type(name: str, groups: list[JointGroup], closed_by_sphere: bool)
     found = "".join(letters) if all(len(k) == 1 for k in letters) else "-".join(letters)
     if found in SUPPORTED_TYPES:
         return found
-    joints = [f"{j.name[:40]} ({'revolute' if j.kind == 'R' else 'prismatic'})" for g in groups for j in g.joints]
-    described = ", ".join(joints[:6]) + (f", ... ({len(joints) - 6} more)" if len(joints) > 6 else "")
-    closure = " + spherical closure" if closed_by_sphere else ""
-    misses = [
-        f"axes of {', '.join(j.name[:40] for j in g.joints)} miss each other by {g.miss:.3g} m (tolerance {g.tolerance:.3g} m)"
-        if np.isfinite(g.miss)
-        else f"axes of {', '.join(j.name[:40] for j in g.joints)} are not independent"
-        for g in groups
-        if g.kind in ("2R", "3R")
-    ]
-    because = f"; {'; '.join(misses[:2])}" if misses else ""
-    raise LimbTypeError(
-        f"limb {name[:40]}: its joints {described}{closure} form {found}, which is neither US nor UPS "
-        f"(supported: {', '.join(SUPPORTED_TYPES)}; a U joint is two revolute joints with intersecting axes, an S joint three){because}"
-    )
+    slides = [j.name[:40] for g in groups for j in g.joints if j.kind == "P"]
+    if len(slides) > 1:
+        raise LimbTypeError(
+            f"limb {name[:40]}: its joints form {'-'.join(letters)} with {len(slides)} prismatic joints ({', '.join(slides[:4])}); "
+            "a leg takes one prismatic joint, its actuator"
+        )
+    return "-".join(letters)

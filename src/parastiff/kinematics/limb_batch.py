@@ -49,6 +49,11 @@ class LimbBatch:
     two_force: bool
     flexure: bool = False
 
+    @property
+    def general(self) -> bool:
+        """Whether the limbs are general serial legs (:attr:`~parastiff.kinematics.limb.Limb.general`)."""
+        return self.limbs[0].general
+
 
 FLOAT_SPHERES = 3
 """Most S joints whose gimbal measures are computed on Python floats (about as fast as numpy at six)."""

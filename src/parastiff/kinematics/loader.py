@@ -12,8 +12,8 @@ from ..model import ModelExtension
 from ..model.spec import DEFAULT_AXIS_TOLERANCE, ClosureSpec, LimbSpec
 from ..validation import listed, quoted
 from .closure_gap import closure_angles, closure_gaps
-from .joints import JointGroup, group_joints, joint_axis, joint_kind
-from .limb import Limb, infer_limb_type
+from .joints import JointGroup, group_joints, group_point, joint_axis, joint_kind
+from .limb import SUPPORTED_TYPES, Limb, infer_limb_type
 from .mechanism import Mechanism
 from .urdf_model import build_pinocchio_model
 
@@ -213,7 +213,7 @@ def _closure_placements(
 
 
 def axis_tolerance(model: pin.Model, data: pin.Data, extension: ModelExtension) -> float:
-    """Distance [m] within which joint axes meet: the extension's, or 1e-6 x the largest joint-origin distance from the base origin."""
+    """Distance [m] within which joint axes meet: the extension's, or 1e-5 x the largest joint-origin distance from the base origin."""
     if extension.axis_tolerance is not None:
         return float(extension.axis_tolerance)
     reach = max((float(np.linalg.norm(data.oMi[j].translation)) for j in range(1, model.njoints)), default=0.0)
@@ -256,23 +256,29 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         raise ModelTopologyError(f"{source}: {where}: {exc}") from exc
     groups = group_joints(axes, tolerance)
     limb_type = infer_limb_type(_name(spec.name)[1:-1], groups, closed_by_sphere=spec.closure is not None and not fixed_end)
-    if groups[0].kind not in ("U", "S"):
+    general = limb_type not in SUPPORTED_TYPES
+    if not general and groups[0].kind not in ("U", "S"):
         raise ModelTopologyError(f"{source}: {where}: its first joint must be a U or S joint at the base")
-    if spec.closure is None or fixed_end:  # the tip S is in the tree: B is its centre, on the limb's last joint
+    if spec.closure is None or fixed_end:  # the tip joint is in the tree: B is its centre, on the limb's last joint
         tip = groups[-1]
-        if tip.kind != "S" or tip.centre is None:
+        if not general and (tip.kind != "S" or tip.centre is None):
             raise LimbTypeError(f"{source}: {where}: its last joints must form an S joint (found {tip.kind})")
         last = path[-1]
-        end_joint, end_local = last, data.oMi[last].actInv(tip.centre)
+        end_joint, end_local = last, data.oMi[last].actInv(group_point(tip))
     else:
         end_joint, end_local = end_body.parentJoint, end_body.placement.act(end_point)
+    if general and spec.leg.has_flexure:
+        raise LimbTypeError(
+            f"{source}: {where}: its joints form {limb_type}, a general leg, and its leg has flexure joints; "
+            "a leg with rotational joint stiffness needs joint axes that meet (U or S joints)"
+        )
     limb = Limb(
         name=spec.name,
         type=limb_type,
         groups=tuple(groups),
         closure_index=None if spec.closure is None else closure_order[spec.closure],
         end_frame_id=-1,
-        base_point=np.asarray(groups[0].centre, dtype=np.float64).copy(),
+        base_point=np.asarray(group_point(groups[0]), dtype=np.float64).copy(),
         platform_point_local=np.zeros(3),
         home_length=0.0,
         leg=spec.leg,

@@ -92,7 +92,8 @@ class Mechanism:
     limb_batches: tuple[LimbBatch, ...] = field(init=False, repr=False)
     two_force_limbs: TwoForceLimbs | None = field(init=False, repr=False)
     two_force_rows: NDArray[np.intp] | None = field(init=False, repr=False)
-    has_general_limbs: bool = field(init=False, repr=False)
+    needs_joint_twists: bool = field(init=False, repr=False)
+    has_general_legs: bool = field(init=False, repr=False)
     revolute_spheres: RevoluteSpheres | None = field(init=False, repr=False)
     end_frame_ids: tuple[int, ...] = field(init=False, repr=False)
     strokes: tuple[list[float] | None, ...] = field(init=False, repr=False)
@@ -119,14 +120,17 @@ class Mechanism:
         self.limb_columns = limb_columns(self.limbs)
         self.two_force_limbs = two_force_limbs(self.limbs, self.limb_batches, self.limb_columns)
         self.two_force_rows = _rows(self.two_force_limbs, len(self.limbs))
-        self.has_general_limbs = not all(batch.two_force for batch in self.limb_batches)
+        self.needs_joint_twists = not all(batch.two_force for batch in self.limb_batches)
+        self.has_general_legs = any(limb.general for limb in self.limbs)
         self.revolute_spheres = revolute_spheres(self.model, self.limbs)
         self.end_frame_ids = tuple(limb.end_frame_id for limb in self.limbs)
         self.strokes = tuple(self._stroke_of(limb) for limb in self.limbs)
         low = np.array([limb.home_length if s is None else s[0] for limb, s in zip(self.limbs, self.strokes, strict=True)])
         high = np.array([limb.home_length if s is None else s[1] for limb, s in zip(self.limbs, self.strokes, strict=True)])
         self.length_limits = (low, high)
-        self.length_band = (0.5 * (low + high), 0.5 * (high - low) + LENGTH_TOLERANCE)
+        general = np.array([limb.general for limb in self.limbs])
+        # A general leg's |A B| follows no stroke of its own: its joints' limits are checked on q (:attr:`general_joint_limits`).
+        self.length_band = (np.where(general, 0.0, 0.5 * (low + high)), np.where(general, np.inf, 0.5 * (high - low) + LENGTH_TOLERANCE))
         self.segment_floor = read_only([segment_floor(limb.leg) for limb in self.limbs])
         self.segment_floor_clear = bool((self.segment_floor < self.length_band[0] - self.length_band[1] - 1e-9).all())
         self.closed_form = ClosedFormStart.of(
@@ -257,6 +261,25 @@ class Mechanism:
         return tuple(out)
 
     @cached_property
+    def general_joint_limits(self) -> tuple[tuple[str, str, int, str, float, float], ...]:
+        """(limb, joint, q index, "R" or "P", lower, upper [rad or m]) of every joint of a general leg whose URDF limits bind.
+
+        A prismatic joint's limits always bind (its stroke); a revolute's when they are less than a whole turn apart.
+        """
+        out = []
+        for limb in self.limbs:
+            if not limb.general:
+                continue
+            for group in limb.groups:
+                for joint in group.joints:
+                    index = int(self.model.joints[joint.joint_id].idx_q)
+                    low, high = float(self.model.lowerPositionLimit[index]), float(self.model.upperPositionLimit[index])
+                    if joint.kind == "R" and not ((low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi):
+                        continue
+                    out.append((limb.name, joint.name, index, joint.kind, low, high))
+        return tuple(out)
+
+    @cached_property
     def joint_range_check(self) -> OnePoseCheck | None:
         """The quick one-pose test of :attr:`joint_ranges` (None without ranges, or with limits past 90 deg: then the angles are checked)."""
         ranges = self.joint_ranges
@@ -305,7 +328,8 @@ class Mechanism:
     def info(self) -> dict[str, Any]:
         """Summary of the mechanism: limbs, types, joints, mobility (JSON-ready).
 
-        Per limb, ``axis_miss`` [m] is the largest distance by which the revolute axes of one of
+        Per limb, ``general`` says whether it is a general leg (analysed from its joint twists,
+        ``actuator_range`` its actuated joint's limits [m or rad]), ``axis_miss`` [m] the largest distance by which the revolute axes of one of
         its U or S joints miss each other in the file, and ``axis_tolerance`` [m] the distance
         within which they were taken to meet (the joint analysed as ideal).
         """
@@ -332,6 +356,8 @@ class Mechanism:
                     "area": None if limb.rod is None else limb.rod.area,
                     "young": None if limb.rod is None else limb.rod.young,
                     "leg": [leg_component_record(c) for c in limb.leg.components],
+                    "general": limb.general,
+                    "actuator_range": self.actuator_range(limb.name) if limb.general else None,
                     "axis_miss": max((g.miss for g in limb.groups), default=0.0),
                     "axis_tolerance": max((g.tolerance for g in limb.groups), default=0.0),
                 }
@@ -359,8 +385,21 @@ class Mechanism:
         assert jacobian is not None
         return jacobian
 
+    def actuator_range(self, limb_name: str) -> list[float] | None:
+        """[lower, upper] of the limb's actuated joint coordinate [m or rad] from the model's limits, or None without one."""
+        j = self.limb(limb_name).actuated_joint_id
+        if j is None:
+            return None
+        iq = self.model.joints[j].idx_q
+        return [float(self.model.lowerPositionLimit[iq]), float(self.model.upperPositionLimit[iq])]
+
     def stroke(self, limb_name: str) -> list[float] | None:
-        """[min, max] length |A B| [m] that the limb's prismatic limits allow, or None (US)."""
+        """[min, max] length |A B| [m] that the limb's prismatic limits allow, or None (US).
+
+        For a general leg (:attr:`~.limb.Limb.general`) this is the home |A B| plus its slide's
+        limits, the stroke it would have if the slide ran along A B: its limits are checked on
+        the joint coordinates (:attr:`general_joint_limits`, :meth:`actuator_range`).
+        """
         stroke = self.strokes[self.limbs.index(self.limb(limb_name))]
         return None if stroke is None else list(stroke)
 

@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 from ..batch.flexure import flexure_legs
 from ..batch.geometry import BatchGeometry, best_conditioned_coordinates
 from ..batch.joint_ranges import JointRanges
+from ..errors import InvalidInputError
 from ..readonly import freeze, read_only
 from ..stiffness.legs import stiffness_factors
 
@@ -44,10 +45,16 @@ def mechanism_record(mech: Mechanism) -> BatchGeometry:
     """The plain-array record of ``mech`` (SI).
 
     Raises:
-        InvalidInputError: a limb with flexure joints that the batched path does not
+        InvalidInputError: a general leg (:attr:`~.limb.Limb.general`), or a limb with flexure joints that the batched path does not
             take (:mod:`parastiff.batch.flexure`: a U joint, a segment without I or J, a rigid screw).
 
     """
+    general = [f"{limb.name} ({limb.type})" for limb in mech.limbs if limb.general]
+    if general:
+        raise InvalidInputError(
+            f"{mech.name}: the batched analyses take legs whose joint axes meet (US, UPS, SS, SPS); limbs {', '.join(general[:3])}"
+            f"{f' and {len(general) - 3} more' if len(general) > 3 else ''} are general legs: analyse them pose by pose (mech.at(pose).analyze(wrench))"
+        )
     n = len(mech.limbs)
     legs = tuple(limb.leg for limb in mech.limbs)
     flexure = flexure_legs(legs, [limb.type for limb in mech.limbs], [limb.home_length for limb in mech.limbs], mech.limb_names)

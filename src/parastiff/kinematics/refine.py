@@ -98,3 +98,68 @@ def _free_velocity_indices(mech: Mechanism) -> NDArray[np.intp]:
         iv = model.joints[mech.free_flyer_id].idx_v
         mask[iv : iv + 6] = False
     return np.flatnonzero(mask)
+
+
+_FREE_FLYER = pin.Model()
+_FREE_FLYER.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "platform")
+
+POSE_STEP = 1e-7
+"""Step [m or rad] of the central differences that map pose-coordinate rates to the floating joint's velocity."""
+
+
+def newton_partial(mech: Mechanism, q: Array, values: Array, given: NDArray[np.bool_]) -> tuple[Array, Array]:
+    """Close the loops with the pose coordinates not ``given`` solved too (a floating platform); returns q and the pose.
+
+    The unknowns are every limb joint and the free pose coordinates [m, rad]; the columns of
+    the free coordinates are the floating joint's Jacobian times d(q_platform)/d(pose), by
+    central differences of :meth:`~.closed_form.FloatingPlatform.coordinates` (exact to about
+    1e-9, enough for Newton's method: the residual it drives to zero is exact).
+
+    Raises:
+        ClosureFailedError: the residual is still above 1e-10 m after the iterations.
+
+    """
+    from ..spatial import rpy_to_matrix
+
+    floating = mech.closed_form.floating
+    assert floating is not None and mech.free_flyer_id is not None
+    model, data = mech.model, mech.data
+    cms, cds = mech.constraint_models, mech.constraint_datas
+    free_v = _free_velocity_indices(mech)
+    ff_v = model.joints[mech.free_flyer_id].idx_v
+    free_pose = np.flatnonzero(~given)
+    start = floating.q_start
+    pose = values.copy()
+
+    def platform_q(p: Array) -> Array:
+        return floating.coordinates(rpy_to_matrix(p[3:]), p[:3])
+
+    residual = np.inf
+    q = q.copy()
+    for _ in range(MAX_ITERATIONS):
+        q[start : start + 7] = platform_q(pose)
+        r, jac = closure_residuals(model, data, cms, cds, q, jacobian=True)
+        residual = float(np.abs(r).max()) if r.size else 0.0
+        if residual < 0.01 * CLOSURE_TOLERANCE:
+            return q, pose
+        assert jac is not None
+        rates = np.empty((6, len(free_pose)))
+        for column, k in enumerate(free_pose):
+            up, down = pose.copy(), pose.copy()
+            up[k] += POSE_STEP
+            down[k] -= POSE_STEP
+            rates[:, column] = pin.difference(_FREE_FLYER, platform_q(down), platform_q(up)) / (2.0 * POSE_STEP)
+        columns = np.hstack([jac[:, free_v], jac[:, ff_v : ff_v + 6] @ rates])
+        step = -np.linalg.lstsq(columns, r, rcond=None)[0]
+        joint_step = np.zeros(model.nv)
+        joint_step[free_v] = step[: len(free_v)]
+        q = pin.integrate(model, q, joint_step)
+        pose[free_pose] += step[len(free_v) :]
+    if residual < CLOSURE_TOLERANCE:
+        q[start : start + 7] = platform_q(pose)
+        return q, pose
+    raise ClosureFailedError(
+        f"{mech.name}: loop closure did not converge (largest residual {residual:.3g} m after {MAX_ITERATIONS} iterations)",
+        residual=residual,
+        iterations=MAX_ITERATIONS,
+    )

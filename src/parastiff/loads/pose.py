@@ -273,6 +273,12 @@ def two_force_legs(cfg: Configuration, about: ReferencePoint | None = None) -> L
 
     """
     mech = cfg.mechanism
+    offset = [f"{limb.name} ({limb.type})" for limb in mech.limbs if limb.general]
+    if offset:
+        raise InvalidInputError(
+            f"{mech.name}: the loaded and nonlinear analysis needs two-force legs; limbs {', '.join(offset[:3])}"
+            f"{f' and {len(offset) - 3} more' if len(offset) > 3 else ''} are general legs (joint axes that miss each other)"
+        )
     general = [limb.name for limb, lk in zip(mech.limbs, cfg.limbs, strict=True) if lk.wrench_system.shape[1] != 1]
     if general:
         raise InvalidInputError(

@@ -6,7 +6,7 @@ keys are refused with the accepted ones named)::
     unit = "m"                  # or "mm": the URDF's lengths and this file's positions are millimetres
                                 # (section and material values stay SI)
     axis_tolerance = 2e-6       # [m] joint axes that miss each other by less still meet
-                                # (default: 1e-6 x the largest joint-origin distance)
+                                # (default: 1e-5 x the largest joint-origin distance)
 
     [assembly]                  # joint values [rad, m] the loops are assembled from (default 0)
     Revolute_1 = 0.0

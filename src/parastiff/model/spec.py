@@ -24,7 +24,7 @@ CLOSURE_TYPES = ("spherical", "fixed")
 LENGTH_UNITS = {"m": 1.0, "mm": 1e-3}
 """Units a model file's lengths may be written in, and their size in metres."""
 
-DEFAULT_AXIS_TOLERANCE = 1e-6
+DEFAULT_AXIS_TOLERANCE = 1e-5
 """Joint axes meet when they miss each other by at most this times the largest joint-origin distance from the base origin."""
 
 

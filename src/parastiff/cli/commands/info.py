@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 
 from .common import add_model_argument, print_json
 
@@ -38,11 +39,23 @@ def run(args: argparse.Namespace) -> int:
     )
     for limb in info["limbs"]:
         joints = ", ".join(f"{j['name']}[{j['role']}{'*' if j['actuated'] else ''}]" for j in limb["joints"])
-        stroke = "fixed length" if limb["stroke"] is None else f"stroke {limb['stroke'][0]:.4g}-{limb['stroke'][1]:.4g} m"
+        if limb["general"]:
+            low, high = limb["actuator_range"] or (None, None)
+            stroke = "no actuated joint" if low is None else f"actuated joint {low:.4g} to {high:.4g}"
+        else:
+            stroke = "fixed length" if limb["stroke"] is None else f"stroke {limb['stroke'][0]:.4g}-{limb['stroke'][1]:.4g} m"
         closure = f"closure {limb['closure']}" if limb["closure"] else "carries the platform"
         print(f"  {limb['name']:<8} {limb['type']:<4} home length {limb['home_length']:.4g} m, {stroke}, {closure}: {joints}")
-    print("  (* = actuated joint; roles: U universal, S spherical, P prismatic)")
-    misses = [limb for limb in info["limbs"] if limb["axis_miss"] > ROUNDING_MISS]
+    print("  (* = actuated joint; roles: U universal, S spherical, P prismatic, R revolute, 2R/3R revolutes whose axes miss each other)")
+    general = [limb for limb in info["limbs"] if limb["general"]]
+    if general:
+        worst = max(general, key=lambda limb: limb["axis_miss"] if math.isfinite(limb["axis_miss"]) else -1.0)
+        print(
+            f"general legs: {len(general)} of {len(info['limbs'])} limbs ({', '.join(sorted({limb['type'] for limb in general}))}) "
+            f"analysed exactly from their joint twists (largest axis miss: {worst['name']}, {worst['axis_miss']:.3g} m, "
+            f"beyond the tolerance {worst['axis_tolerance']:.3g} m)"
+        )
+    misses = [limb for limb in info["limbs"] if not limb["general"] and limb["axis_miss"] > ROUNDING_MISS]
     if misses:
         worst = max(misses, key=lambda limb: limb["axis_miss"])
         print(

@@ -1,0 +1,310 @@
+"""General serial legs: offset Cardan axes, slides off the joint centres, any chain of revolute and prismatic joints.
+
+The oracle here takes from parastiff only the closed configuration q and which joints form
+each leg; everything else is the test's own: every joint's twist from Pinocchio's joint
+Jacobians of the mechanism's model at q (``computeJointJacobians``, moved to the platform
+reference point by the test), the wrenches reciprocal to the passive twists from numpy's SVD,
+the actuation wrench scaled so that its reciprocal product with the actuator's twist is 1,
+the points A and B as least-squares points of the leg's end axes, and, for legs that also
+transmit constraint wrenches, the Euler-Bernoulli energy of the rod from A to B integrated
+by Gauss-Legendre quadrature. A second, physical check: the actuation wrench is the gradient
+of the actuator's coordinate with respect to the platform pose, by central differences of
+the inverse kinematics.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import parastiff
+from parastiff.errors import ModelRepairWarning
+from parastiff.importing.load import load_mechanism_from_string
+
+THIRD = Path(__file__).parent / "data" / "third_party"
+HADIYD = THIRD / "hadiyd_stewart_sdf" / "stewart_sdf.sdf"
+INGRAM = THIRD / "ingram_style_sdf" / "six_ram_stand.sdf"
+MODELS = Path(__file__).parents[1] / "models"
+
+# Moving a U axis opens the loops of the built-in model; the importer closes them again and says so.
+pytestmark = pytest.mark.filterwarnings("ignore::parastiff.errors.ModelRepairWarning")
+
+K_RELATIVE = 1e-9
+"""|K - K_oracle|_F / |K_oracle|_F. Both sides start from the same q and Pinocchio's joint
+placements in double precision and differ in how they compute null spaces (eigh of P P^T
+against an SVD) and sums: rounding, measured at most 7.2e-15 over the 13 poses below."""
+
+GRADIENT_RELATIVE = 1e-6
+"""|w - grad q_a| / |w| with central differences of step 1e-5 [m, rad]: the truncation error is
+h^2/6 times the third derivative, ~1e-10 relative for legs of ~1 m, and the inverse kinematics
+closes to 1e-12 m, which divided by 2h gives ~1e-7: 1e-6 leaves a margin of ten."""
+
+
+def load_quietly(path: Path) -> parastiff.Mechanism:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ModelRepairWarning)
+        return parastiff.load(path)
+
+
+def relative(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.linalg.norm(a - b) / np.linalg.norm(b))
+
+
+def offset_hexapod(offset: float) -> str:
+    """The built-in 6-UPS hexapod with every leg's second U axis moved ``offset`` [m] along the leg: an offset Cardan, 2R-P-S."""
+    text = (MODELS / "hexapod_6ups.urdf").read_text()
+    for i in range(1, 7):
+        old = f'<child link="leg{i}_tube"/>\n    <origin rpy="0 0 0" xyz="0 0 0"/>'
+        assert old in text
+        text = text.replace(old, f'<child link="leg{i}_tube"/>\n    <origin rpy="0 0 0" xyz="0 0 {offset}"/>', 1)
+    return text
+
+
+# -- the test's own screws ------------------------------------------------------------------------
+
+
+def least_squares_point(directions: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """The point nearest (least squares) to the lines through ``points`` along unit ``directions`` (k x 3)."""
+    projectors = np.eye(3)[None] - directions[:, :, None] * directions[:, None, :]
+    return np.linalg.solve(projectors.sum(axis=0), np.einsum("kij,kj->i", projectors, points))
+
+
+def twists_about(model: pin.Model, q: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """Every joint's twist (v; w) about ``reference`` in base axes at q (6 x nv), from Pinocchio's joint Jacobians."""
+    data = model.createData()
+    pin.computeJointJacobians(model, data, q)
+    twists = data.J.copy()  # spatial: the velocity of the point at the base origin
+    twists[:3] += np.cross(twists[3:].T, reference).T
+    return twists
+
+
+def joint_lines(model: pin.Model, q: np.ndarray, names: list[str]) -> tuple[np.ndarray, np.ndarray]:
+    """The unit axes and origins (k x 3) of the named 1-DOF joints at q, in the base frame."""
+    data = model.createData()
+    pin.forwardKinematics(model, data, q)
+    directions, origins = [], []
+    for name in names:
+        j = model.getJointId(name)
+        local = (
+            np.asarray(model.joints[j].extract().axis)
+            if "Unaligned" in model.joints[j].shortname()
+            else np.eye(3)["XYZ".index(model.joints[j].shortname()[-1])]
+        )
+        directions.append(data.oMi[j].rotation @ local)
+        origins.append(data.oMi[j].translation.copy())
+    return np.array(directions), np.array(origins)
+
+
+def rod_compliance(
+    wrenches: np.ndarray, a: np.ndarray, b: np.ndarray, reference: np.ndarray, young: float, shear: float, d: float
+) -> np.ndarray:
+    """C = d^2 U / df^2 of a round rod from A to B loaded at B by the wrenches' columns (6 x n, about ``reference``)."""
+    length = float(np.linalg.norm(b - a))
+    e = (b - a) / length
+    area, second, polar = math.pi * d**2 / 4, math.pi * d**4 / 64, math.pi * d**4 / 32
+    forces = wrenches[:3].T
+    at_b = wrenches[3:].T + np.cross(reference - b, forces)
+    nodes, weights = np.polynomial.legendre.leggauss(3)
+    c = np.zeros((wrenches.shape[1],) * 2)
+    for node, weight in zip(nodes, weights, strict=True):
+        x = 0.5 * length * (node + 1.0)  # distance from B towards A
+        moments = at_b + np.cross(x * e, forces)  # about the section at B - x e
+        axial, torsion = forces @ e, moments @ e
+        bending = moments - np.outer(torsion, e)
+        density = (
+            np.outer(axial, axial) / (young * area) + np.outer(torsion, torsion) / (shear * polar) + bending @ bending.T / (young * second)
+        )
+        c += 0.5 * length * weight * density
+    return c
+
+
+def oracle_k(mech: parastiff.Mechanism, cfg: parastiff.Configuration, young: float, shear: float | None, d: float) -> np.ndarray:
+    """K of a mechanism of general prismatic legs at ``cfg`` (see the module's docstring)."""
+    model, q = mech.model, np.asarray(cfg.q)
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    reference = cfg.reference_point
+    twists = twists_about(model, q, reference)
+    k = np.zeros((6, 6))
+    for limb in mech.limbs:
+        names = [model.names[j] for j in limb.joint_ids]
+        kinds = ["P" if "JointModelP" in model.joints[j].shortname() else "R" for j in limb.joint_ids]
+        slide = kinds.index("P")
+        columns = [model.joints[j].idx_v for j in limb.joint_ids]
+        leg_twists = twists[:, columns]
+        home_directions, home_origins = joint_lines(model, pin.neutral(model), names)
+        a = least_squares_point(home_directions[:slide], home_origins[:slide])
+        if limb.spherical_closure:
+            closure = mech.extension.closures[limb.closure_index]
+            b = data.oMf[model.getBodyId(closure.link1)].act(np.array(closure.point1))
+            # a rotation w about B moves P at w x (P - B)
+            rotations = np.vstack([np.array([np.cross(axis, reference - b) for axis in np.eye(3)]).T, np.eye(3)])
+            leg_twists = np.hstack([leg_twists, rotations])
+        else:
+            tip = least_squares_point(home_directions[slide + 1 :], home_origins[slide + 1 :])
+            last = limb.joint_ids[-1]
+            home_data = model.createData()
+            pin.forwardKinematics(model, home_data, pin.neutral(model))
+            b = data.oMi[last].act(home_data.oMi[last].actInv(tip))
+        actuator = leg_twists[:, slide]
+        passive = np.delete(leg_twists, slide, axis=1)
+        _, s, vt = np.linalg.svd(passive.T)
+        rank = int((s > 1e-9 * s[0]).sum())
+        null = vt[rank:].T  # wrenches reciprocal to every passive twist
+        w = null @ (null.T @ actuator)
+        w = w / abs(w @ actuator)
+        if w[:3] @ (b - a) < 0:
+            w = -w
+        length = float(np.linalg.norm(b - a))
+        if null.shape[1] == 1:
+            area = math.pi * d**2 / 4 if d else limb.rod.area  # the file's section, or the one the test's sidecar gives
+            k += (young * area / length) * np.outer(w, w)
+            continue
+        _, _, vt_c = np.linalg.svd((null.T @ actuator)[None, :])
+        constraints = null @ vt_c[1:].T
+        j = np.hstack([constraints, w[:, None]])
+        assert shear is not None
+        k += j @ np.linalg.solve(rod_compliance(j, a, b, reference, young, shear, d), j.T)
+    return 0.5 * (k + k.T)
+
+
+def poses_around(mech: parastiff.Mechanism, lift: float = 0.0) -> list[np.ndarray]:
+    home = mech.home_pose.as_vector() + np.array([0.0, 0.0, lift, 0.0, 0.0, 0.0])
+    steps = [
+        np.zeros(6),
+        [0.02, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [0.0, -0.015, 0.02, 0.04, 0.0, 0.0],
+        [0.01, 0.01, -0.01, 0.0, -0.03, 0.05],
+        [-0.02, 0.015, 0.0, 0.02, 0.03, -0.06],
+    ]
+    return [home + np.asarray(step) for step in steps]
+
+
+# -- the public files -----------------------------------------------------------------------------
+
+
+def test_hadiyd_3r_p_3r_legs_load_as_published_and_give_the_oracle_k_at_five_poses():
+    """HadiYd's Gazebo model: revolutes that miss a common point by 0.075 m (base) and 0.025 m (top); no axis_tolerance."""
+    mech = load_quietly(HADIYD)
+    assert [limb.type for limb in mech.limbs] == ["3R-P-3R"] * 6
+    assert all(limb.general for limb in mech.limbs) and mech.mobility == 6
+    info = {limb["name"]: limb for limb in mech.info()["limbs"]}
+    assert info["leg1"]["general"] and math.isclose(info["leg1"]["axis_miss"], 0.075, rel_tol=1e-9)
+    for pose in poses_around(mech, lift=0.3):  # the file's slides start at 0.1 m: home itself is out of stroke
+        cfg = mech.at(pose)
+        assert cfg.closure_residual() < 1e-10
+        assert relative(cfg.stiffness_matrix, oracle_k(mech, cfg, 2.1e11, None, 0.05)) < K_RELATIVE
+
+
+def test_ingram_style_2r_p_2r_legs_carry_a_torque_and_give_the_oracle_k():
+    """Ingram-style U-P-U legs with 0.05 m between the two axes of each U: five freedoms, so one constraint wrench each."""
+    mech = load_quietly(INGRAM)
+    assert [limb.type for limb in mech.limbs] == ["2R-P-2R"] * 6
+    assert mech.mobility == 3  # six torques about the legs' axes lock the platform's rotations (rigid joints)
+    home = mech.home_pose.as_vector()
+    for x, y, z in [(0.0, 0.0, 0.0), (0.03, 0.0, 0.0), (0.0, -0.02, 0.03), (0.02, 0.02, -0.02), (-0.03, 0.01, 0.05)]:
+        cfg = mech.at({"x": home[0] + x, "y": home[1] + y, "z": home[2] + z})
+        assert cfg.closure_residual() < 1e-10
+        assert relative(cfg.stiffness_matrix, oracle_k(mech, cfg, 2.1e11, 8.1e10, 0.05)) < K_RELATIVE
+    with pytest.raises(parastiff.InconsistentPoseError, match=r"six_ram_stand has 3 DOF and this pose violates its legs' constraints"):
+        mech.at(home + [0.0, 0.0, 0.0, 0.05, 0.0, 0.0])
+
+
+def test_offset_cardan_hexapod_gives_the_oracle_k():
+    mech = load_mechanism_from_string(offset_hexapod(0.01))
+    assert [limb.type for limb in mech.limbs] == ["2R-P-S"] * 6
+    for pose in poses_around(mech):
+        cfg = mech.at(pose)
+        assert relative(cfg.stiffness_matrix, oracle_k(mech, cfg, mech.limbs[0].rod.young, None, 0.0)) < K_RELATIVE
+
+
+@pytest.mark.parametrize("path", [HADIYD, "offset"])
+def test_the_actuation_wrench_is_the_gradient_of_the_actuator_coordinate(path):
+    mech = load_mechanism_from_string(offset_hexapod(0.01)) if path == "offset" else load_quietly(path)
+    pose = poses_around(mech, lift=0.0 if path == "offset" else 0.3)[3]
+    cfg = mech.at(pose)
+    h = 1e-5
+    slides = [mech.model.joints[limb.actuated_joint_id].idx_q for limb in mech.limbs]
+    gradients = np.zeros((len(mech.limbs), 6))
+    rotation, position = cfg.pose.rotation, cfg.reference_point
+    for k in range(6):
+        moved = []
+        for sign in (1.0, -1.0):
+            step = np.zeros(6)
+            step[k] = sign * h
+            r = pin.exp3(step[3:]) @ rotation  # a rotation about the base axes through P, then a translation
+            moved.append(np.asarray(mech.at(parastiff.Pose.from_matrix(r, position + step[:3])).q)[slides])
+        gradients[:, k] = (moved[0] - moved[1]) / (2 * h)
+    for i, lk in enumerate(cfg.limbs):
+        w = lk.actuation_wrenches[:, 0]
+        sign = 1.0 if gradients[i] @ w > 0 else -1.0  # the slide's axis may point either way along the leg
+        assert np.linalg.norm(sign * gradients[i] - w) < GRADIENT_RELATIVE * np.linalg.norm(w)
+
+
+def test_offset_cardans_tend_to_the_ideal_joint_k_linearly():
+    """K of offset Cardans (0.4 to 3.2 cm) against the ideal UPS: the gap halves with the offset, to within 1 %."""
+    ideal = parastiff.load("hexapod_6ups")
+    pose = ideal.home_pose.as_vector() + [0.01, -0.02, 0.03, 0.05, -0.03, 0.1]
+    k0 = ideal.at(pose).stiffness_matrix
+    gaps = [relative(load_mechanism_from_string(offset_hexapod(e)).at(pose).stiffness_matrix, k0) for e in (0.032, 0.016, 0.008, 0.004)]
+    ratios = np.array(gaps[:-1]) / np.array(gaps[1:])
+    # first order: the ratios tend to 2 with a second-order term that halves too (measured 2.036, 2.018, 2.009)
+    assert np.all(np.abs(ratios - 2.0) < 0.05) and np.all(np.diff(np.abs(ratios - 2.0)) < 0), ratios
+    assert 0.5 * 0.004 < gaps[-1] < 2 * 0.004  # about one per cent of K per centimetre on 0.5 m legs
+
+
+def test_a_miss_of_cad_rounding_is_idealised_and_a_larger_one_is_a_general_leg(ups_text):
+    """Default tolerance 1e-5 of the size: a Fusion 360 export's 2.5e-6 is rounding; 1e-4 of the size is a real offset."""
+    reach = 0.6  # the largest joint-origin distance of the built-in hexapod, about
+    rounded = load_mechanism_from_string(offset_hexapod(2.5e-6 * reach))
+    assert [limb.type for limb in rounded.limbs] == ["UPS"] * 6
+    offset = load_mechanism_from_string(offset_hexapod(1e-4 * reach))
+    assert [limb.type for limb in offset.limbs] == ["2R-P-S"] * 6
+    tolerant = load_mechanism_from_string(offset_hexapod(1e-4 * reach).replace("</robot>", '<joint_axes tolerance="1e-3"/></robot>'))
+    assert [limb.type for limb in tolerant.limbs] == ["UPS"] * 6  # the user's choice to idealise
+
+
+def test_a_general_slide_outside_its_stroke_names_the_joint():
+    mech = load_quietly(HADIYD)
+    with pytest.raises(
+        parastiff.UnreachablePoseError,
+        match=r"stewart_sdf: limb leg1's prismatic joint piston1_prismatic_joint would be at 0 m, outside its stroke \[0\.1, 1\.4588\] m",
+    ):
+        mech.at(mech.home_pose.as_vector())
+
+
+def test_batch_and_loaded_analyses_refuse_general_legs_by_name():
+    mech = load_mechanism_from_string(offset_hexapod(0.01))
+    poses = np.tile(mech.home_pose.as_vector(), (3, 1))
+    with pytest.raises(
+        parastiff.InvalidInputError, match=r"limbs leg1 \(2R-P-S\), leg2 \(2R-P-S\), leg3 \(2R-P-S\) and 3 more are general legs"
+    ):
+        mech.analyze_many(poses, [0, 0, -100, 0, 0, 0])
+    with pytest.raises(parastiff.InvalidInputError, match=r"the loaded and nonlinear analysis needs two-force legs"):
+        mech.home().analyze_loaded([0, 0, -100, 0, 0, 0])
+
+
+def test_a_leg_with_one_revolute_at_its_base_is_a_five_freedom_leg(ups_text):
+    """R-P-S (leg2's U reduced to one revolute): the leg adds a constraint force; the mechanism has five freedoms."""
+    text = ups_text.replace('<joint name="leg2_u2" type="revolute">', '<joint name="leg2_u2" type="fixed">', 1)
+    mech = load_mechanism_from_string(text)
+    assert [limb.type for limb in mech.limbs] == ["UPS", "R-P-S", "UPS", "UPS", "UPS", "UPS"] and mech.mobility == 5
+    home = mech.home_pose.as_vector()
+    cfg = mech.at({"x": home[0] + 0.01, "y": home[1], "z": home[2], "pitch": 0.0, "yaw": 0.01})
+    assert cfg.closure_residual() < 1e-10 and abs(cfg.pose.rpy[0]) > 1e-4  # roll solved: the R-P-S leg ties it to x
+    with pytest.raises(parastiff.InconsistentPoseError):
+        mech.at(home + [0.01, 0, 0, 0, 0, 0])
+
+
+def test_info_says_which_legs_are_general(capsys):
+    from parastiff.cli import main
+
+    assert main(["info", str(HADIYD)]) == 0
+    out = capsys.readouterr().out
+    assert "general legs: 6 of 6 limbs (3R-P-3R) analysed exactly from their joint twists" in out
+    assert "largest axis miss: leg1, 0.075 m" in out
