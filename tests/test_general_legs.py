@@ -308,3 +308,31 @@ def test_info_says_which_legs_are_general(capsys):
     out = capsys.readouterr().out
     assert "general legs: 6 of 6 limbs (3R-P-3R) analysed exactly from their joint twists" in out
     assert "largest axis miss: leg1, 0.075 m" in out
+
+
+def test_check_notes_a_general_leg_and_the_file_loads(tmp_path, capsys):
+    from parastiff.cli import main
+
+    path = tmp_path / "offset_hexapod.urdf"
+    path.write_text(offset_hexapod(0.01))
+    assert main(["check", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "miss each other by 0.01 m" in out and "a general leg, analysed exactly from its joint twists" in out
+    assert "set axis_tolerance = 0.02 [m]" in out and "problem" not in out
+
+
+def test_menagerie_stewart_platform_loads_without_axis_tolerance_as_general_legs(tmp_path):
+    """mujoco_menagerie's Stewart platform: the spin hinge 0.5 mm off the top cardan's centre, a U-P-3R leg as modelled."""
+    folder = THIRD / "menagerie_stewart_platform"
+    (tmp_path / "stewart_platform.xml").write_text((folder / "stewart_platform.xml").read_text())
+    sidecar = (folder / "stewart_platform.parastiff.toml").read_text()
+    assert "axis_tolerance = 1e-3\n" in sidecar
+    (tmp_path / "stewart_platform.parastiff.toml").write_text(sidecar.replace("axis_tolerance = 1e-3\n", ""))
+    mech = load_quietly(tmp_path / "stewart_platform.xml")
+    assert [limb.type for limb in mech.limbs] == ["U-P-3R"] * 6 and mech.mobility == 6
+    assert math.isclose(mech.limbs[0].groups[-1].miss, 5e-4, rel_tol=0.01)
+    idealised = load_quietly(folder / "stewart_platform.xml")  # the published sidecar's choice: UPS
+    for pose in poses_around(mech):
+        cfg = mech.at(pose)
+        assert relative(cfg.stiffness_matrix, oracle_k(mech, cfg, 2.1e11, None, 0.04)) < K_RELATIVE
+        assert relative(cfg.stiffness_matrix, idealised.at(pose).stiffness_matrix) < 1e-3  # 0.5 mm on 0.93 m legs: measured 4.1e-4

@@ -286,19 +286,24 @@ def _central_end(model: pin.Model, data: pin.Data, leaves: list[int], bodies: di
 
 
 def _leg_findings(leg: LegChain) -> list[Finding]:
+    """A note for a chain whose revolute axes miss each other: it loads as a general leg, analysed exactly."""
     if leg.miss == 0.0:
         return []
-    hint = (
-        f"if they should (CAD rounding), set axis_tolerance = {suggested_tolerance(leg.miss):.1g} [m] in the sidecar"
-        if leg.miss < 1e-4
-        else "they are not a U or S joint"
-    )
+    if not np.isfinite(leg.miss):
+        return [
+            Finding(
+                "note",
+                f"joints {', '.join(leg.joints)}",
+                f"revolute joints of the chain to {leg.end_link} have dependent axes (grouped {leg.groups})",
+            )
+        ]
     return [
         Finding(
-            "problem",
+            "note",
             f"joints {', '.join(leg.joints)}",
             f"revolute joints of the chain to {leg.end_link} miss each other by {leg.miss:.3g} m "
-            f"(tolerance {leg.tolerance:.3g} m; grouped {leg.groups}); {hint}",
+            f"(tolerance {leg.tolerance:.3g} m; grouped {leg.groups}): a general leg, analysed exactly from its joint twists; "
+            f"to idealise them as U or S joints set axis_tolerance = {suggested_tolerance(leg.miss):.1g} [m] in the sidecar",
         )
     ]
 
