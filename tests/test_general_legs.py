@@ -336,3 +336,94 @@ def test_menagerie_stewart_platform_loads_without_axis_tolerance_as_general_legs
         cfg = mech.at(pose)
         assert relative(cfg.stiffness_matrix, oracle_k(mech, cfg, 2.1e11, None, 0.04)) < K_RELATIVE
         assert relative(cfg.stiffness_matrix, idealised.at(pose).stiffness_matrix) < 1e-3  # 0.5 mm on 0.93 m legs: measured 4.1e-4
+
+
+ROTARY = THIRD / "rotary_drone_sdf" / "models" / "rotary_stewart" / "model.sdf"
+
+
+def oracle_crank_k(mech: parastiff.Mechanism, cfg: parastiff.Configuration, young: float, d: float, servo: float) -> np.ndarray:
+    """K of R-S-S legs: each rod's line wrench through its two ball centres, scaled to a unit crank torque,
+    with the compliance of the servo and of the rod carried through the crank: 1/k_theta + (L / E A) |w_F|^2."""
+    model, q = mech.model, np.asarray(cfg.q)
+    data = model.createData()
+    pin.framesForwardKinematics(model, data, q)
+    reference = cfg.reference_point
+    twists = twists_about(model, q, reference)
+    k = np.zeros((6, 6))
+    for limb in mech.limbs:
+        names = [model.names[j] for j in limb.joint_ids]
+        directions, origins = joint_lines(model, q, names)
+        lower = least_squares_point(directions[1:4], origins[1:4])  # the ball after the crank
+        if limb.spherical_closure:
+            closure = mech.extension.closures[limb.closure_index]
+            upper = data.oMf[model.getBodyId(closure.link1)].act(np.array(closure.point1))
+        else:  # the carrier: its upper ball in the tree
+            upper = least_squares_point(directions[4:7], origins[4:7])
+        length = float(np.linalg.norm(upper - lower))
+        e = (upper - lower) / length
+        line = np.concatenate([e, np.cross(upper - reference, e)])
+        crank = twists[:, model.joints[model.getJointId(names[0])].idx_v]
+        w = line / abs(line @ crank)
+        compliance = 1.0 / servo + length / (young * math.pi * d**2 / 4) * float(w[:3] @ w[:3])
+        k += np.outer(w, w) / compliance
+    return 0.5 * (k + k.T)
+
+
+def test_rotary_stewart_rss_legs_give_the_oracle_k_at_five_poses():
+    """A 6-RSS after ArchiRob's Gazebo model: cranks on servos of 50 N m/rad, steel rods 8 mm across (its sidecar)."""
+    mech = load_quietly(ROTARY)
+    assert [limb.type for limb in mech.limbs] == ["R-S-S"] * 6 and mech.mobility == 6
+    home = mech.home_pose.as_vector()
+    for step in (
+        [0, 0, 0, 0, 0, 0],
+        [0.005, 0, 0, 0, 0, 0],
+        [0, -0.004, 0.003, 0.02, 0, 0],
+        [0.003, 0.002, -0.002, 0, -0.02, 0.03],
+        [-0.004, 0.003, 0, 0.01, 0.02, -0.04],
+    ):
+        cfg = mech.at(home + np.asarray(step))
+        assert cfg.closure_residual() < 1e-10
+        assert relative(cfg.stiffness_matrix, oracle_crank_k(mech, cfg, 2.1e11, 0.008, 50.0)) < K_RELATIVE
+
+
+def test_the_crank_wrench_is_the_gradient_of_the_crank_angle():
+    mech = load_quietly(ROTARY)
+    cfg = mech.at(mech.home_pose.as_vector() + [0.003, 0.002, -0.002, 0.0, -0.02, 0.03])
+    h = 1e-5
+    cranks = [mech.model.joints[limb.actuated_joint_id].idx_q for limb in mech.limbs]
+    rotation, position = cfg.pose.rotation, cfg.reference_point
+    gradients = np.zeros((6, 6))
+    for k in range(6):
+        moved = []
+        for sign in (1.0, -1.0):
+            step = np.zeros(6)
+            step[k] = sign * h
+            moved.append(np.asarray(mech.at(parastiff.Pose.from_matrix(pin.exp3(step[3:]) @ rotation, position + step[:3])).q)[cranks])
+        gradients[:, k] = (moved[0] - moved[1]) / (2 * h)
+    for i, lk in enumerate(cfg.limbs):
+        w = lk.actuation_wrenches[:, 0]
+        sign = 1.0 if gradients[i] @ w > 0 else -1.0
+        assert np.linalg.norm(sign * gradients[i] - w) < GRADIENT_RELATIVE * np.linalg.norm(w)
+
+
+def test_a_crank_needs_its_servo_stiffness_and_a_named_actuator_must_be_in_the_leg(tmp_path):
+    folder = ROTARY.parent
+    for name in ("model.sdf", "model.config"):
+        (tmp_path / name).write_text((folder / name).read_text())
+    sidecar = (folder / "model.parastiff.toml").read_text()
+    (tmp_path / "model.parastiff.toml").write_text(sidecar.replace('actuator_stiffness = "50 Nm/rad"\n', "", 1))
+    with pytest.raises(
+        parastiff.ModelTopologyError,
+        match=r"limb leg1: its actuated joint 'crank_joint_1' is a revolute \(a crank\): give the actuator's stiffness",
+    ):
+        load_quietly(tmp_path / "model.sdf")
+    (tmp_path / "model.parastiff.toml").write_text(
+        sidecar.replace('actuator_stiffness = "50 Nm/rad"\n', 'actuator_stiffness = "50 Nm/rad"\nactuated = "crank_joint_7"\n', 1)
+    )
+    with pytest.raises(parastiff.LimbTypeError, match=r"limb leg1: actuated = 'crank_joint_7' is not one of its joints \(crank_joint_1, "):
+        load_quietly(tmp_path / "model.sdf")
+    (tmp_path / "model.parastiff.toml").write_text(
+        sidecar.replace('actuator_stiffness = "50 Nm/rad"\n', 'actuator_stiffness = "50 N/m"\n', 1)
+    )
+    with pytest.raises(parastiff.ModelFormatError, match=r"actuator_stiffness"):
+        load_quietly(tmp_path / "model.sdf")

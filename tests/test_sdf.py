@@ -324,16 +324,14 @@ def test_u_p_u_legs_with_skew_axes_load_as_general_legs():
     assert notes[0] == "dropped the malformed XML declaration '<? xml version=\"1.0\" ?>'"
 
 
-def test_rotary_stewart_is_read_as_crank_ball_ball_legs_without_an_actuator(capsys):
-    """A crank and two balls (R-S-S); a revolute actuator is not modelled, so the legs transmit nothing: refused by name."""
+def test_rotary_stewart_is_read_as_crank_ball_ball_legs(capsys):
+    """A crank and two balls (R-S-S) per leg (tests/test_general_legs.py checks K); the wrapper's sidecar gives no servo stiffness."""
     mech = load(ROTARY)
-    assert [limb.type for limb in mech.limbs] == ["R-S-S"] * 6
-    with pytest.raises(
-        parastiff.ModelTopologyError, match=r"limb leg1 \(R-S-S\) transmits no wrench: its joints leave the platform all six freedoms"
-    ):
-        _ = mech.home().stiffness_matrix
+    assert [limb.type for limb in mech.limbs] == ["R-S-S"] * 6 and mech.layout == "hanging"
+    assert [mech.model.names[limb.actuated_joint_id] for limb in mech.limbs] == [f"crank_joint_{i}" for i in range(1, 7)]
     assert main(["analyze", str(DRONE)]) == 2
-    assert "transmits no wrench" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "its actuated joint 'rotary_stewart::crank_joint_1' is a revolute (a crank): give the actuator's stiffness" in err
 
 
 def test_sdf_1_4_include_with_pose_axes_in_the_model_frame():

@@ -248,6 +248,10 @@ def extension_elements(extension: ModelExtension) -> list[Element]:
         for cone, angle in (("base_cone", limb.base_cone), ("platform_cone", limb.platform_cone)):
             if angle is not None:
                 el.set(cone, f"{angle:.17g}")  # rad
+        if limb.actuated is not None:
+            el.set("actuated", limb.actuated)
+        if limb.actuator_stiffness is not None:
+            el.set("actuator_stiffness", f"{limb.actuator_stiffness:.17g}")  # N m/rad
         el.extend(limb_elements(limb))
         out.append(el)
     out.append(Element("platform", {"link": extension.platform.link, "xyz": _format(extension.platform.point)}))

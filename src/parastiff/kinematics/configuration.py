@@ -82,6 +82,7 @@ class _BatchKinematics:
     twists: Matrix  # g x 6 x m
     constraint: Matrix  # g x 6 x c
     actuation: Matrix  # g x 6 x a
+    rod_starts: Matrix | None = None  # g x 3: where the rod of a crank-driven leg starts (else None)
 
     @property
     def wrench_systems(self) -> Matrix:
@@ -124,6 +125,8 @@ class Configuration:
         self._platform_axes = platform[:3, :3]
         self._platform_placement = platform[:3] if mechanism.free_flyer_id is None else None
         self._platform_points = freeze(np.array([place(model, data, i).translation for i in mechanism.end_frame_ids]))
+        rods = mechanism.rod_start_frames
+        self._rod_starts = {i: place(model, data, frame).translation.copy() for i, frame in rods} if rods else None
 
     def pose_gap(self, targets: Matrix, features: Matrix) -> float:
         """Largest gap [m] between the limbs' platform joint centres and ``targets`` (n x 3).
@@ -189,6 +192,11 @@ class Configuration:
                     f"limbs {', '.join(bad)}: the wrench system changes at this pose (a singularity of the limb)", limbs=bad
                 )
             axis = b - a
+            rod_starts = None
+            if batch.limbs[0].revolute_actuator:  # a crank: tension along its rod
+                assert self._rod_starts is not None
+                rod_starts = np.array([self._rod_starts[i] for i in batch.indices])
+                axis = b - rod_starts
             if batch.general:  # the actuation wrench of a unit actuator force (or torque): w . t_a = 1
                 if actuation.shape[2] == 1 and batch.actuated_column is not None:
                     actuation = scale_on_actuator(actuation[:, :, 0], twists[:, :, batch.actuated_column], axis)[:, :, None]
@@ -197,7 +205,7 @@ class Configuration:
                     constraint = normalise_line_wrenches(constraint[:, :, 0], axis)[:, :, None]
                 if actuation.shape[2] == 1:
                     actuation = normalise_line_wrenches(actuation[:, :, 0], axis)[:, :, None]
-            out.append(_BatchKinematics(batch, a, b, twists, constraint, actuation))
+            out.append(_BatchKinematics(batch, a, b, twists, constraint, actuation, rod_starts))
         return tuple(out)
 
     @cached_property
@@ -250,7 +258,11 @@ class Configuration:
                 continue
             j = bk.wrench_systems
             if batch.general:
-                out.append(general_limb_set(batch, j, bk.constraint.shape[2], bk.base_points, bk.platform_points, self.reference_point))
+                out.append(
+                    general_limb_set(
+                        batch, j, bk.constraint.shape[2], bk.base_points, bk.platform_points, self.reference_point, bk.rod_starts
+                    )
+                )
                 continue
             rods = tuple(limb.rod for limb in batch.limbs)
             for limb, rod in zip(batch.limbs, rods, strict=True):

@@ -43,7 +43,13 @@ def scale_on_actuator(actuation: Matrix, actuator_twists: Matrix, axes: Matrix) 
 
 
 def general_limb_set(
-    batch: LimbBatch, wrench_systems: Matrix, constraint_count: int, base_points: Matrix, platform_points: Matrix, reference_point: Matrix
+    batch: LimbBatch,
+    wrench_systems: Matrix,
+    constraint_count: int,
+    base_points: Matrix,
+    platform_points: Matrix,
+    reference_point: Matrix,
+    rod_starts: Matrix | None = None,
 ) -> LimbSet:
     """The :class:`~parastiff.stiffness.LimbSet` of a batch of general legs: J_i (g x 6 x n) [constraints first] and C_i.
 
@@ -58,6 +64,8 @@ def general_limb_set(
         raise ModelTopologyError(
             f"limb {names[0]} ({batch.types[0]}) transmits no wrench: its joints leave the platform all six freedoms and none is actuated"
         )
+    if rod_starts is not None:
+        return _crank_limb_set(batch, wrench_systems, constraint_count, rod_starts, platform_points)
     axis = platform_points - base_points
     lengths = np.sqrt((axis * axis).sum(axis=1))
     if constraint_count == 0:
@@ -86,3 +94,33 @@ def general_limb_set(
             )
     c = limb_compliances(wrench_systems, base_points, platform_points, reference_point, rods, names)  # type: ignore[arg-type]
     return LimbSet(batch.indices, names, batch.types, wrench_systems, c, base_points, platform_points, batch.actuated, lengths=lengths)
+
+
+def _crank_limb_set(
+    batch: LimbBatch, wrench_systems: Matrix, constraint_count: int, rod_starts: Matrix, platform_points: Matrix
+) -> LimbSet:
+    """Legs driven by a revolute (R-S-S): C = 1/k_theta + c_rod(|S B|) |w_F|^2 [rad/(N m)] on the actuation wrench of a unit torque.
+
+    The rod from the joint before the platform joint (S) to B carries the force w_F per unit
+    torque, so it adds its axial compliance times |w_F|^2 to the motor's 1/k_theta. The strain
+    energy is reported per leg (no breakdown by component: the components do not carry the
+    actuator's unit).
+    """
+    if constraint_count:
+        raise InvalidInputError(
+            f"limb {batch.names[0]} ({batch.types[0]}) is driven by a revolute and transmits {constraint_count} constraint wrench(es): "
+            "a crank-driven leg is analysed with six freedoms (a rod with a ball or a U at each end)"
+        )
+    axis = platform_points - rod_starts
+    lengths = np.sqrt((axis * axis).sum(axis=1))
+    force = wrench_systems[:, :3, 0]
+    per_force = (force * force).sum(axis=1)  # |w_F|^2 [1/m^2]
+    compliance = np.array(
+        [
+            [[1.0 / float(limb.actuator_stiffness) + sum(limb.leg.axial_compliances(float(length), limb.name)) * float(f2)]]  # type: ignore[arg-type]
+            for limb, length, f2 in zip(batch.limbs, lengths, per_force, strict=True)
+        ]
+    )
+    return LimbSet(
+        batch.indices, batch.names, batch.types, wrench_systems, compliance, rod_starts, platform_points, batch.actuated, lengths=lengths
+    )

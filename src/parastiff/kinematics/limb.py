@@ -38,6 +38,11 @@ class Limb:
             direct stiffness, or segments, springs and joint compliances).
         fixed_closure: whether its closure is a weld (``fixed``): its platform S
             joint is then in the tree, like the carrier's.
+        base_cone, platform_cone: the joints' angular ranges [rad], or None.
+        actuator: Pinocchio index of the actuated joint (:func:`actuated_joint`), or None.
+        actuator_stiffness: a revolute actuator's stiffness [N m/rad], or None.
+        rod_start_frame_id: for a leg driven by a revolute, the Pinocchio frame at the
+            centre of the joint before its platform joint: its rod runs from there to B.
 
     """
 
@@ -53,6 +58,9 @@ class Limb:
     fixed_closure: bool = False
     base_cone: float | None = None
     platform_cone: float | None = None
+    actuator: int | None = None
+    actuator_stiffness: float | None = None
+    rod_start_frame_id: int | None = None
 
     @property
     def general(self) -> bool:
@@ -76,11 +84,13 @@ class Limb:
 
     @property
     def actuated_joint_id(self) -> int | None:
-        """The prismatic (actuated) joint, or None for a limb of constant length."""
-        for group in self.groups:
-            if group.kind == "P":
-                return group.joint_ids[0]
-        return None
+        """The actuated joint (:func:`actuated_joint`), or None for a limb without one."""
+        return self.actuator
+
+    @property
+    def revolute_actuator(self) -> bool:
+        """Whether the actuated joint is a revolute (a crank) rather than a slide."""
+        return any(j.joint_id == self.actuator and j.kind == "R" for g in self.groups for j in g.joints)
 
     @property
     def actuated(self) -> bool:
@@ -128,3 +138,28 @@ def infer_limb_type(name: str, groups: list[JointGroup], closed_by_sphere: bool)
             "a leg takes one prismatic joint, its actuator"
         )
     return "-".join(letters)
+
+
+def actuated_joint(name: str, groups: list[JointGroup], named: str | None, general: bool) -> int | None:
+    """The Pinocchio index of a limb's actuated joint.
+
+    The joint ``named`` in the model; else its one prismatic joint; else, for a general leg
+    whose first joint is a lone revolute (a crank), that revolute; else None.
+
+    Raises:
+        LimbTypeError: ``named`` is not one of the limb's revolute or prismatic joints.
+
+    """
+    joints = [j for g in groups for j in g.joints]
+    if named is not None:
+        for joint in joints:
+            if joint.name == named:
+                return joint.joint_id
+        listed = ", ".join(j.name[:40] for j in joints[:8]) + (f", ... ({len(joints)} joints)" if len(joints) > 8 else "")
+        raise LimbTypeError(f"limb {name[:40]}: actuated = {named[:40]!r} is not one of its joints ({listed})")
+    for group in groups:
+        if group.kind == "P":
+            return group.joint_ids[0]
+    if general and groups[0].kind == "R":
+        return groups[0].joint_ids[0]
+    return None

@@ -13,7 +13,7 @@ from ..model.spec import DEFAULT_AXIS_TOLERANCE, ClosureSpec, LimbSpec
 from ..validation import listed, quoted
 from .closure_gap import closure_angles, closure_gaps
 from .joints import JointGroup, group_joints, group_point, joint_axis, joint_kind
-from .limb import SUPPORTED_TYPES, Limb, infer_limb_type
+from .limb import SUPPORTED_TYPES, Limb, actuated_joint, infer_limb_type
 from .mechanism import Mechanism
 from .urdf_model import build_pinocchio_model
 
@@ -89,7 +89,7 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
     limbs = []
     used_joints: dict[int, str] = {}
     for spec in extension.limbs:
-        limb, end_frame_spec = _limb(model, data, spec, extension, closure_order, platform_joint, free_flyers, source, tolerance)
+        limb, end_frame_spec, rod_start = _limb(model, data, spec, extension, closure_order, platform_joint, free_flyers, source, tolerance)
         for j in limb.joint_ids:
             if j in used_joints:
                 raise ModelTopologyError(
@@ -97,6 +97,14 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
                 )
             used_joints[j] = spec.name
         limb = _with_end_frame(model, limb, end_frame_spec)
+        if rod_start is not None:
+            frame = model.addFrame(
+                pin.Frame(
+                    f"parastiff_{limb.name}_rod_start", rod_start[0], pin.SE3(np.eye(3), np.asarray(rod_start[1])), pin.FrameType.OP_FRAME
+                ),
+                False,
+            )
+            limb = _replace(limb, rod_start_frame_id=frame)
         limbs.append(limb)
     unused = set(closure_order) - {s.closure for s in extension.limbs}
     if unused:
@@ -267,6 +275,27 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         end_joint, end_local = last, data.oMi[last].actInv(group_point(tip))
     else:
         end_joint, end_local = end_body.parentJoint, end_body.placement.act(end_point)
+    actuator = actuated_joint(_name(spec.name)[1:-1], groups, spec.actuated, general)
+    rod_start = None
+    if actuator is not None and joint_kind(model, actuator) == "R":
+        if not general:
+            raise LimbTypeError(
+                f"{source}: {where}: actuated = {_name(spec.actuated or '')}: a {limb_type} limb is driven by its prismatic joint"
+            )
+        tip_in_tree = spec.closure is None or fixed_end
+        before = groups[-2] if tip_in_tree and len(groups) >= 2 else (groups[-1] if not tip_in_tree else None)
+        if before is None or before.centre is None:
+            raise LimbTypeError(
+                f"{source}: {where}: its joints form {limb_type}, driven by the revolute {_name(model.names[actuator])}: "
+                "a crank-driven leg needs a U or S joint before its platform joint (its rod runs between the two)"
+            )
+        if spec.actuator_stiffness is None:
+            raise ModelTopologyError(
+                f"{source}: {where}: its actuated joint {_name(model.names[actuator])} is a revolute (a crank): "
+                'give the actuator\'s stiffness, actuator_stiffness = "... Nm/rad" (the motor and gearbox), besides the rod'
+            )
+        last = before.joint_ids[-1]
+        rod_start = (last, data.oMi[last].actInv(before.centre))
     if general and spec.leg.has_flexure:
         raise LimbTypeError(
             f"{source}: {where}: its joints form {limb_type}, a general leg, and its leg has flexure joints; "
@@ -285,8 +314,10 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         fixed_closure=fixed_end,
         base_cone=spec.base_cone,
         platform_cone=spec.platform_cone,
+        actuator=actuator,
+        actuator_stiffness=spec.actuator_stiffness,
     )
-    return limb, (end_joint, end_local)
+    return limb, (end_joint, end_local), rod_start
 
 
 def _with_end_frame(model: pin.Model, limb: Limb, end: tuple[int, np.ndarray]) -> Limb:

@@ -94,6 +94,7 @@ class Mechanism:
     two_force_rows: NDArray[np.intp] | None = field(init=False, repr=False)
     needs_joint_twists: bool = field(init=False, repr=False)
     has_general_legs: bool = field(init=False, repr=False)
+    rod_start_frames: tuple[tuple[int, int], ...] = field(init=False, repr=False)
     revolute_spheres: RevoluteSpheres | None = field(init=False, repr=False)
     end_frame_ids: tuple[int, ...] = field(init=False, repr=False)
     strokes: tuple[list[float] | None, ...] = field(init=False, repr=False)
@@ -122,6 +123,9 @@ class Mechanism:
         self.two_force_rows = _rows(self.two_force_limbs, len(self.limbs))
         self.needs_joint_twists = not all(batch.two_force for batch in self.limb_batches)
         self.has_general_legs = any(limb.general for limb in self.limbs)
+        self.rod_start_frames = tuple(
+            (i, limb.rod_start_frame_id) for i, limb in enumerate(self.limbs) if limb.rod_start_frame_id is not None
+        )
         self.revolute_spheres = revolute_spheres(self.model, self.limbs)
         self.end_frame_ids = tuple(limb.end_frame_id for limb in self.limbs)
         self.strokes = tuple(self._stroke_of(limb) for limb in self.limbs)
@@ -405,7 +409,7 @@ class Mechanism:
 
     def _stroke_of(self, limb: Limb) -> list[float] | None:
         j = limb.actuated_joint_id
-        if j is None:
+        if j is None or limb.revolute_actuator:  # a crank's rod keeps its length
             return None
         iq = self.model.joints[j].idx_q
         return [limb.home_length + float(self.model.lowerPositionLimit[iq]), limb.home_length + float(self.model.upperPositionLimit[iq])]

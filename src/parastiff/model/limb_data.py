@@ -126,6 +126,33 @@ def cones(values: Mapping[str, Any], what: str = "") -> dict[str, float]:
     return {key: parse_quantity(values[key], "angle", f"{what}{key}") for key in CONE_KEYS if values.get(key) is not None}
 
 
+ACTUATOR_KEYS = ("actuated", "actuator_stiffness")
+"""A limb's actuated joint (by name) and a revolute actuator's stiffness [N m/rad], the same keys in both file forms."""
+
+
+def actuator(values: Mapping[str, Any], what: str = "") -> dict[str, Any]:
+    """The actuated joint's name and the actuator's rotational stiffness [N m/rad] ``values`` gives, by key.
+
+    Raises:
+        InvalidInputError: a name that is not text, a stiffness that is not a positive rotational stiffness.
+
+    """
+    out: dict[str, Any] = {}
+    if values.get("actuated") is not None:
+        name = values["actuated"]
+        if not isinstance(name, str) or not name.strip():
+            raise InvalidInputError(f"{what}actuated must name a joint of the limb, got {quoted(name)}")
+        out["actuated"] = name.strip()
+    if values.get("actuator_stiffness") is not None:
+        value = parse_quantity(values["actuator_stiffness"], "rotational stiffness", f"{what}actuator_stiffness")
+        if not (math.isfinite(value) and value > 0.0):
+            raise InvalidInputError(
+                f"{what}actuator_stiffness must be a positive finite rotational stiffness [N m/rad], got {quoted(values['actuator_stiffness'])}"
+            )
+        out["actuator_stiffness"] = value
+    return out
+
+
 def direct_leg(value: Any, what: str) -> LegModel:
     """The leg of a limb given by its axial stiffness [N/m] (a number or e.g. ``"20 N/um"``)."""
     return LegModel.direct(number(value, "axial", what))

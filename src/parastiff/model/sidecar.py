@@ -50,7 +50,7 @@ from typing import Any
 from ..errors import InvalidInputError, ModelFormatError
 from ..stiffness.legs import Component
 from ..validation import quoted
-from .limb_data import COMPONENT_KINDS, CONE_KEYS, choose_form, component, components_leg, cones, direct_leg
+from .limb_data import ACTUATOR_KEYS, COMPONENT_KINDS, CONE_KEYS, actuator, choose_form, component, components_leg, cones, direct_leg
 from .limits import AREA_RANGE, DIAMETER_RANGE, MAX_LENGTH, MODULUS_RANGE, STRENGTH_RANGE, check_toml_depth, read_model_text, shown_path
 from .quantities import parse_quantity
 from .spec import (
@@ -80,6 +80,7 @@ LIMB_KEYS = (
     "stiffness",
     "component",
     *CONE_KEYS,
+    *ACTUATOR_KEYS,
 )
 
 
@@ -221,7 +222,7 @@ def _limb(table: dict[str, Any], index: int, source: str) -> LimbSpec:
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
-        ranges = cones(table)
+        ranges: dict[str, Any] = {**cones(table), **actuator(table)}
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:

@@ -113,6 +113,10 @@ class LimbSpec:
         base_cone, platform_cone: the angular range of the joint at that end [rad], the largest
             angle between the leg and the joint's neutral axis (the leg's direction at home);
             None: unlimited (:mod:`parastiff.batch.joint_ranges`).
+        actuated: the name of the limb's actuated joint, or None (its one prismatic joint;
+            without one, a lone revolute at the base, a crank).
+        actuator_stiffness: a revolute actuator's stiffness [N m/rad] (a crank's motor and
+            gearbox), in series with the leg's rod through the transmission; None for a slide.
 
     """
 
@@ -126,6 +130,8 @@ class LimbSpec:
     form: str = "material"
     base_cone: float | None = None
     platform_cone: float | None = None
+    actuated: str | None = None
+    actuator_stiffness: float | None = None
 
     def __post_init__(self) -> None:
         for end in ("base_cone", "platform_cone"):

@@ -12,6 +12,7 @@ that nothing is handed on that would overflow or make a joint axis undefined.
 from __future__ import annotations
 
 import math
+from typing import Any
 from xml.etree.ElementTree import Element, ParseError, TreeBuilder
 
 import defusedxml
@@ -20,7 +21,7 @@ import defusedxml.ElementTree as SafeET
 from ..errors import InvalidInputError, ModelFormatError
 from ..stiffness.legs import Component, LegModel
 from ..validation import quoted
-from .limb_data import COMPONENT_KINDS, choose_form, component, components_leg, cones, direct_leg
+from .limb_data import COMPONENT_KINDS, actuator, choose_form, component, components_leg, cones, direct_leg
 from .limits import (
     AREA_RANGE,
     DIAMETER_RANGE,
@@ -272,7 +273,7 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
-        ranges = cones(el.attrib, "attribute ")
+        ranges: dict[str, Any] = {**cones(el.attrib, "attribute "), **actuator(el.attrib, "attribute ")}
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
