@@ -173,6 +173,32 @@ def oracle_k(mech: parastiff.Mechanism, cfg: parastiff.Configuration, young: flo
     return 0.5 * (k + k.T)
 
 
+def actuator_gradients(mech: parastiff.Mechanism, cfg: parastiff.Configuration, h: float = 1e-5) -> np.ndarray:
+    """d q_a / d(pose) of every limb's actuated joint (n x 6), by central differences of the inverse kinematics.
+
+    The pose moves by a translation of P and a rotation about base axes through P, so the
+    gradient pairs with twists (v_P; w) as a wrench (F; M about P) does.
+    """
+    columns = [mech.model.joints[limb.actuated_joint_id].idx_q for limb in mech.limbs]
+    rotation, position = cfg.pose.rotation, cfg.reference_point
+    gradients = np.zeros((len(mech.limbs), 6))
+    for k in range(6):
+        moved = []
+        for sign in (1.0, -1.0):
+            step = np.zeros(6)
+            step[k] = sign * h
+            moved.append(np.asarray(mech.at(parastiff.Pose.from_matrix(pin.exp3(step[3:]) @ rotation, position + step[:3])).q)[columns])
+        gradients[:, k] = (moved[0] - moved[1]) / (2 * h)
+    return gradients
+
+
+def assert_actuation_wrenches_are_gradients(cfg: parastiff.Configuration, gradients: np.ndarray) -> None:
+    for i, lk in enumerate(cfg.limbs):
+        w = lk.actuation_wrenches[:, 0]
+        sign = 1.0 if gradients[i] @ w > 0 else -1.0  # the joint's axis may point either way along the leg
+        assert np.linalg.norm(sign * gradients[i] - w) < GRADIENT_RELATIVE * np.linalg.norm(w)
+
+
 def poses_around(mech: parastiff.Mechanism, lift: float = 0.0) -> list[np.ndarray]:
     home = mech.home_pose.as_vector() + np.array([0.0, 0.0, lift, 0.0, 0.0, 0.0])
     steps = [
@@ -228,22 +254,7 @@ def test_the_actuation_wrench_is_the_gradient_of_the_actuator_coordinate(path):
     mech = load_mechanism_from_string(offset_hexapod(0.01)) if path == "offset" else load_quietly(path)
     pose = poses_around(mech, lift=0.0 if path == "offset" else 0.3)[3]
     cfg = mech.at(pose)
-    h = 1e-5
-    slides = [mech.model.joints[limb.actuated_joint_id].idx_q for limb in mech.limbs]
-    gradients = np.zeros((len(mech.limbs), 6))
-    rotation, position = cfg.pose.rotation, cfg.reference_point
-    for k in range(6):
-        moved = []
-        for sign in (1.0, -1.0):
-            step = np.zeros(6)
-            step[k] = sign * h
-            r = pin.exp3(step[3:]) @ rotation  # a rotation about the base axes through P, then a translation
-            moved.append(np.asarray(mech.at(parastiff.Pose.from_matrix(r, position + step[:3])).q)[slides])
-        gradients[:, k] = (moved[0] - moved[1]) / (2 * h)
-    for i, lk in enumerate(cfg.limbs):
-        w = lk.actuation_wrenches[:, 0]
-        sign = 1.0 if gradients[i] @ w > 0 else -1.0  # the slide's axis may point either way along the leg
-        assert np.linalg.norm(sign * gradients[i] - w) < GRADIENT_RELATIVE * np.linalg.norm(w)
+    assert_actuation_wrenches_are_gradients(cfg, actuator_gradients(mech, cfg))
 
 
 def test_offset_cardans_tend_to_the_ideal_joint_k_linearly():
@@ -389,21 +400,7 @@ def test_rotary_stewart_rss_legs_give_the_oracle_k_at_five_poses():
 def test_the_crank_wrench_is_the_gradient_of_the_crank_angle():
     mech = load_quietly(ROTARY)
     cfg = mech.at(mech.home_pose.as_vector() + [0.003, 0.002, -0.002, 0.0, -0.02, 0.03])
-    h = 1e-5
-    cranks = [mech.model.joints[limb.actuated_joint_id].idx_q for limb in mech.limbs]
-    rotation, position = cfg.pose.rotation, cfg.reference_point
-    gradients = np.zeros((6, 6))
-    for k in range(6):
-        moved = []
-        for sign in (1.0, -1.0):
-            step = np.zeros(6)
-            step[k] = sign * h
-            moved.append(np.asarray(mech.at(parastiff.Pose.from_matrix(pin.exp3(step[3:]) @ rotation, position + step[:3])).q)[cranks])
-        gradients[:, k] = (moved[0] - moved[1]) / (2 * h)
-    for i, lk in enumerate(cfg.limbs):
-        w = lk.actuation_wrenches[:, 0]
-        sign = 1.0 if gradients[i] @ w > 0 else -1.0
-        assert np.linalg.norm(sign * gradients[i] - w) < GRADIENT_RELATIVE * np.linalg.norm(w)
+    assert_actuation_wrenches_are_gradients(cfg, actuator_gradients(mech, cfg))
 
 
 def test_a_crank_needs_its_servo_stiffness_and_a_named_actuator_must_be_in_the_leg(tmp_path):
