@@ -586,7 +586,9 @@ def cli_check(case: Case, folder: Path, timeout: float = 60.0) -> str | None:
         return f"exit status {done.returncode}: {done.stderr.strip()[:160]!r}"
     if len(lines) != 1:
         return f"{len(lines)} lines on stderr: {done.stderr[:160]!r}"
-    if not lines[0].startswith("parastiff: error: ") or len(lines[0]) > MESSAGE_LIMIT + 40:
+    # the line past "parastiff: error: " and the file name: the name's length is the temporary directory's, not the message's
+    message = _FILE_NAME_HEAD.sub("", lines[0].removeprefix("parastiff: error: "), count=1)
+    if not lines[0].startswith("parastiff: error: ") or len(message) > MESSAGE_LIMIT:
         return f"stderr line {lines[0][:160]!r} ({len(lines[0])} characters)"
     if done.stdout.strip():
         return f"an error, and stdout {done.stdout[:160]!r}"

@@ -61,6 +61,10 @@ def _random_poses(mech, rng, count):
 @pytest.mark.parametrize("path", MODELS, ids=lambda p: p.stem)
 def test_random_poses_of_every_model_agree(fe, path):
     mech = parastiff.load(path)
+    if any(limb.general for limb in mech.limbs):  # offset Cardans: not modelled by the FE check
+        with pytest.raises(parastiff.InvalidInputError, match="the FE cross-check models legs whose joint axes meet"):
+            fe.compare(mech.home(), [0, 0, -100, 0, 0, 0])
+        return
     rng = np.random.default_rng(4)
     for pose in _random_poses(mech, rng, 3):
         cfg = mech.at(pose)

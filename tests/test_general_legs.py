@@ -57,7 +57,9 @@ def relative(a: np.ndarray, b: np.ndarray) -> float:
 
 def offset_hexapod(offset: float) -> str:
     """The built-in 6-UPS hexapod with every leg's second U axis moved ``offset`` [m] along the leg: an offset Cardan, 2R-P-S."""
-    text = (MODELS / "hexapod_6ups.urdf").read_text()
+    text = (
+        (MODELS / "hexapod_6ups.urdf").read_text().replace('platform_cone="75 deg"', 'platform_cone="180 deg"')
+    )  # no cone on a general leg
     for i in range(1, 7):
         old = f'<child link="leg{i}_tube"/>\n    <origin rpy="0 0 0" xyz="0 0 0"/>'
         assert old in text
@@ -289,21 +291,54 @@ def test_a_general_slide_outside_its_stroke_names_the_joint():
         mech.at(mech.home_pose.as_vector())
 
 
-def test_batch_and_loaded_analyses_refuse_general_legs_by_name():
+BATCH_RELATIVE = 1e-10
+"""|K_batch - K_pose|_F / |K_pose|_F (and the same of the leg forces) for offset Cardans: the batch's closed
+form against Newton's method on Pinocchio's closures (closed to 1e-12 m); measured at most 5.5e-12
+over 200 poses, near-singular ones included."""
+
+
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
+def test_offset_cardans_in_the_batch_agree_with_the_pose_by_pose_analysis(backend):
+    if backend == "numba":
+        pytest.importorskip("numba")
     mech = load_mechanism_from_string(offset_hexapod(0.01))
-    poses = np.tile(mech.home_pose.as_vector(), (3, 1))
-    with pytest.raises(
-        parastiff.InvalidInputError, match=r"limbs leg1 \(2R-P-S\), leg2 \(2R-P-S\), leg3 \(2R-P-S\) and 3 more are general legs"
-    ):
+    rng = np.random.default_rng(1)
+    poses = mech.home_pose.as_vector() + rng.uniform(-1, 1, (120, 6)) * [0.15, 0.15, 0.15, 0.6, 0.6, 0.6]
+    wrench = [10.0, -20.0, -100.0, 1.0, 2.0, 3.0]
+    batch = mech.analyze_many(poses, wrench, stiffness=True, forces=True, backend=backend)
+    reached = 0
+    for i, pose in enumerate(poses):
+        try:
+            single = mech.at(pose).analyze(wrench)
+        except parastiff.UnreachablePoseError:
+            assert batch.status[i] == 1, i  # UNREACHABLE: a slide past its stroke, a Cardan past its limits, no root
+            continue
+        assert batch.status[i] == 0, i
+        reached += 1
+        assert relative(batch.stiffness_matrix[i], single.stiffness_matrix) < BATCH_RELATIVE
+        forces = np.array([limb.force for limb in single.limbs])
+        assert relative(batch.forces[i], forces) < BATCH_RELATIVE
+    assert 30 < reached < 110  # both kinds of pose were met
+
+
+def test_batch_and_loaded_analyses_refuse_other_general_legs_by_name():
+    mech = load_quietly(HADIYD)
+    poses = np.tile(mech.home_pose.as_vector() + [0, 0, 0.3, 0, 0, 0], (3, 1))
+    with pytest.raises(parastiff.InvalidInputError, match=r"and offset Cardans \(2R-P-S\); limb leg1 is 3R-P-3R: analyse it pose by pose"):
         mech.analyze_many(poses, [0, 0, -100, 0, 0, 0])
+    offset = load_mechanism_from_string(offset_hexapod(0.01))
     with pytest.raises(parastiff.InvalidInputError, match=r"the loaded and nonlinear analysis needs two-force legs"):
-        mech.home().analyze_loaded([0, 0, -100, 0, 0, 0])
+        offset.home().analyze_loaded([0, 0, -100, 0, 0, 0])
+    with pytest.raises(
+        parastiff.InvalidInputError, match=r"the loaded batch needs two-force legs; limbs leg1, leg2, leg3 and 3 more are offset Cardans"
+    ):
+        offset.analyze_many_loaded(np.tile(offset.home_pose.as_vector(), (2, 1)), stiffness=False)
 
 
 def test_a_leg_with_one_revolute_at_its_base_is_a_five_freedom_leg(ups_text):
     """R-P-S (leg2's U reduced to one revolute): the leg adds a constraint force; the mechanism has five freedoms."""
     text = ups_text.replace('<joint name="leg2_u2" type="revolute">', '<joint name="leg2_u2" type="fixed">', 1)
-    mech = load_mechanism_from_string(text)
+    mech = load_mechanism_from_string(text.replace('platform_cone="75 deg"', 'platform_cone="180 deg"'))
     assert [limb.type for limb in mech.limbs] == ["UPS", "R-P-S", "UPS", "UPS", "UPS", "UPS"] and mech.mobility == 5
     home = mech.home_pose.as_vector()
     cfg = mech.at({"x": home[0] + 0.01, "y": home[1], "z": home[2], "pitch": 0.0, "yaw": 0.01})

@@ -102,7 +102,12 @@ def test_axes_that_miss_by_cad_rounding_meet_and_a_larger_miss_is_a_general_leg(
     near = parastiff.load_mechanism_from_string(shifted(2e-6))
     assert [limb.type for limb in near.limbs] == ["UPS"] * 6
     assert relative(near.at(POSE).stiffness_matrix, ups_k) < 1e-4
-    offset = parastiff.load_mechanism_from_string(shifted(5e-5))  # beyond it: the exact path, no setting needed
+    with pytest.raises(
+        parastiff.LimbTypeError, match=r"limb leg1: its joints form 2R-P-S, a general leg: its platform_cone is not checked"
+    ):
+        parastiff.load_mechanism_from_string(shifted(5e-5))
+    uncone = shifted(5e-5).replace('platform_cone="75 deg"', 'platform_cone="180 deg"', 1)
+    offset = parastiff.load_mechanism_from_string(uncone)  # beyond it: the exact path, no setting needed
     assert [limb.type for limb in offset.limbs] == ["2R-P-S"] + ["UPS"] * 5
     assert math.isclose(offset.info()["limbs"][0]["axis_miss"], 5e-5, rel_tol=1e-6)
     tolerant = shifted(5e-5).replace("</robot>", '<joint_axes tolerance="1e-4"/></robot>')

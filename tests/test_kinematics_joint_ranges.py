@@ -42,6 +42,10 @@ def test_the_mirrored_pose_of_every_built_in_model_is_refused_naming_a_joint(nam
         batch = mech.analyze_many(np.array([pose, mech.home_pose.as_vector()]), [0, 0, -1, 0, 0, 0])
         assert batch.status.tolist() == [UNREACHABLE, OK]
         assert np.isnan(batch.vwi[0]) and np.isfinite(batch.vwi[1])
+        if any(limb.general for limb in mech.limbs):  # offset Cardans: the loaded batch takes ideal joints only
+            with pytest.raises(parastiff.InvalidInputError, match="the loaded batch needs two-force legs"):
+                mech.analyze_many_loaded(np.array([pose]), [0, 0, -1, 0, 0, 0], stiffness=False)
+            return
         loaded = mech.analyze_many_loaded(np.array([pose]), [0, 0, -1, 0, 0, 0], stiffness=False)
         assert loaded.status.tolist() == [UNREACHABLE]
 

@@ -75,6 +75,7 @@ def test_declared_arguments_of_the_stewart_gough_template():
     assert declared_arguments(path.read_text(encoding="utf-8"), str(path)) == {
         "limb_types", "base_radius", "platform_radius", "base_beta0", "platform_beta0", "phase", "height",
         "min_length", "max_length", "diameter", "young", "shear", "layout", "joint_range", "base_cone", "platform_cone",
+        "cardan_offset",
     }  # fmt: skip
 
 

@@ -22,6 +22,8 @@
   <xacro:arg name="joint_range" default=""/>
   <xacro:arg name="base_cone" default=""/>
   <xacro:arg name="platform_cone" default=""/>
+  <!-- The distance [m] along each leg between its U joint's two axes: 0 an ideal U, else an offset Cardan. -->
+  <xacro:arg name="cardan_offset" default="0"/>
 
   <xacro:include filename="macros/bodies.xacro"/>
   <xacro:include filename="macros/limb.xacro"/>
@@ -39,5 +41,6 @@
       base_beta0="$(arg base_beta0)" platform_beta0="$(arg platform_beta0)" phase="$(arg phase)"
       height="$(arg height)" min_length="$(arg min_length)" max_length="$(arg max_length)"
       diameter="$(arg diameter)" young="$(arg young)" shear="$(arg shear)" layout="$(arg layout)"
-      joint_range="$(arg joint_range)" base_cone="$(arg base_cone)" platform_cone="$(arg platform_cone)"/>
+      joint_range="$(arg joint_range)" base_cone="$(arg base_cone)" platform_cone="$(arg platform_cone)"
+      cardan_offset="$(arg cardan_offset)"/>
 </robot>

@@ -15,7 +15,7 @@
   <xacro:macro name="parastiff_hexagon_limbs"
                params="index types base_radius platform_radius base_beta0 platform_beta0
                        phase height min_length max_length diameter young shear layout components:=''
-                       joint_range:='' base_cone:='' platform_cone:=''">
+                       joint_range:='' base_cone:='' platform_cone:='' cardan_offset:=0">
     <xacro:property name="i" value="${index + 1}"/>
     <xacro:property name="a_deg" value="${phase + 120 * (index // 2) + (-0.5 if index % 2 == 0 else 0.5) * base_beta0}"/>
     <xacro:property name="b_deg" value="${phase - 60 + 120 * ((index + 1) // 2) + (0.5 if index % 2 == 0 else -0.5) * platform_beta0}"/>
@@ -26,14 +26,14 @@
         min_length="${min_length}" max_length="${max_length}"
         diameter="${diameter}" young="${young}" shear="${shear}"
         carrier="${layout == 'hanging' and index == 0}" components="${components}"
-        joint_range="${joint_range}" base_cone="${base_cone}" platform_cone="${platform_cone}"/>
+        joint_range="${joint_range}" base_cone="${base_cone}" platform_cone="${platform_cone}" cardan_offset="${cardan_offset}"/>
     <xacro:if value="${index + 1 &lt; 6}">
       <xacro:parastiff_hexagon_limbs index="${index + 1}" types="${types}"
           base_radius="${base_radius}" platform_radius="${platform_radius}"
           base_beta0="${base_beta0}" platform_beta0="${platform_beta0}" phase="${phase}"
           height="${height}" min_length="${min_length}" max_length="${max_length}"
           diameter="${diameter}" young="${young}" shear="${shear}" layout="${layout}" components="${components}"
-          joint_range="${joint_range}" base_cone="${base_cone}" platform_cone="${platform_cone}"/>
+          joint_range="${joint_range}" base_cone="${base_cone}" platform_cone="${platform_cone}" cardan_offset="${cardan_offset}"/>
     </xacro:if>
   </xacro:macro>
 </robot>

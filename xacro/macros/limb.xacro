@@ -18,12 +18,14 @@
        property leg_name (this limb's name). joint_range [deg]: the URDF limits
        (+-joint_range) of a U joint's two revolutes; base_cone, platform_cone [deg]: the
        angular range of the joint at that end, written on the <limb> element (a cone
-       about the leg's direction at home); each '' (the default) leaves it unlimited. -->
+       about the leg's direction at home); each '' (the default) leaves it unlimited.
+       cardan_offset [m]: the distance along the leg from the U joint's first axis to its
+       second (an offset Cardan, a general 2R-P-S leg; 0, the default, an ideal U). -->
   <xacro:macro name="parastiff_limb"
                params="name type ax ay az bx by bz px py pz
                        min_length max_length diameter young shear
                        base_link:=base platform_link:=platform carrier:=false components:=''
-                       joint_range:='' base_cone:='' platform_cone:=''">
+                       joint_range:='' base_cone:='' platform_cone:='' cardan_offset:=0">
     <xacro:property name="dx" value="${px + bx - ax}"/>
     <xacro:property name="dy" value="${py + by - ay}"/>
     <xacro:property name="dz" value="${pz + bz - az}"/>
@@ -37,6 +39,11 @@
     <xacro:if value="${type not in ('UPS', 'SPS', 'US')}">
       ${xacro.fatal('limb ' + name + ': type must be UPS, SPS or US, got ' + type)}
     </xacro:if>
+    <xacro:if value="${float(cardan_offset) != 0 and type == 'SPS'}">
+      ${xacro.fatal('limb ' + name + ': cardan_offset needs a U joint at the base (UPS or US), got ' + type)}
+    </xacro:if>
+    <!-- B seen from the U joint's second axis (the tube's frame). -->
+    <xacro:property name="tip_z" value="${home_length - float(cardan_offset)}"/>
 
     <!-- Base joint: its z axis points along the limb at home. -->
     <xacro:if value="${type == 'SPS'}">
@@ -54,7 +61,7 @@
                                 xyz="${ax} ${ay} ${az}" rpy="0 ${pitch} ${yaw}" axis="1 0 0" limit_deg="${joint_range}"/>
       <link name="${name}_u_cross"/>
       <xacro:parastiff_revolute name="${name}_u2" parent="${name}_u_cross"
-                                child="${name}_tube" xyz="0 0 0" rpy="0 0 0" axis="0 1 0" limit_deg="${joint_range}"/>
+                                child="${name}_tube" xyz="0 0 ${cardan_offset}" rpy="0 0 0" axis="0 1 0" limit_deg="${joint_range}"/>
     </xacro:unless>
 
     <!-- Tube: the lower half of the limb, attached to the base joint. -->
@@ -110,7 +117,7 @@
       <joint name="${name}_tip_pitch" type="fixed">
         <parent link="${name}_rod"/>
         <child link="${name}_tip_a"/>
-        <origin xyz="0 0 ${home_length}" rpy="0 ${-pitch} 0"/>
+        <origin xyz="0 0 ${tip_z}" rpy="0 ${-pitch} 0"/>
       </joint>
       <link name="${name}_tip_a"/>
       <joint name="${name}_tip_yaw" type="fixed">
@@ -141,7 +148,7 @@
     </xacro:if>
     <xacro:unless value="${carrier}">
       <loop_closure name="${name}_s" type="spherical">
-        <link1 link="${name}_rod" xyz="0 0 ${home_length}"/>
+        <link1 link="${name}_rod" xyz="0 0 ${tip_z}"/>
         <link2 link="${platform_link}" xyz="${bx} ${by} ${bz}"/>
       </loop_closure>
       <limb name="${name}" closure="${name}_s">

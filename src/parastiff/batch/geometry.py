@@ -27,6 +27,7 @@ from ..errors import warn_renamed
 from .flexure import FlexureLegs
 from .joint_ranges import JointRanges
 from .kernels.rotations import rpy_matrices, rpy_rate_matrices
+from .offset_cardans import OffsetCardans
 
 Array = NDArray[np.float64]
 
@@ -57,6 +58,8 @@ class BatchGeometry:
             None when every limb is a two-force member.
         joint_ranges: the joints' angular ranges (:mod:`.joint_ranges`), None when none binds:
             a pose whose joints leave them is unreachable.
+        offset: the offset-Cardan legs (:mod:`.offset_cardans`), None when every leg's axes meet;
+            their length limits here are 0 and inf (their joints are checked on their coordinates).
 
     """
 
@@ -77,6 +80,7 @@ class BatchGeometry:
     solved_by_default: tuple[str, ...] | None = field(default=None)
     flexure: FlexureLegs | None = field(default=None)
     joint_ranges: JointRanges | None = field(default=None)
+    offset: OffsetCardans | None = field(default=None)
 
     @classmethod
     def from_mechanism(cls, mech: Any) -> BatchGeometry:

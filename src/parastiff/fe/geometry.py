@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from ..errors import InvalidInputError
 from ..stiffness.compliance import RodElasticity, rod_of
 from ..stiffness.legs import LegModel
 
@@ -71,7 +72,20 @@ class FEGeometry:
 
     @classmethod
     def from_configuration(cls, cfg: Configuration) -> FEGeometry:
-        """Read A_i, B_i, P, R and the rods' data from a closed-loop configuration."""
+        """Read A_i, B_i, P, R and the rods' data from a closed-loop configuration.
+
+        Raises:
+            InvalidInputError: a general leg (joint axes that miss each other): its revolutes
+                about skew axes would be penalty springs in OpenSees, whose error is far above
+                the rounding this check is for.
+
+        """
+        general = [f"{limb.name} ({limb.type})" for limb in cfg.mechanism.limbs if limb.general]
+        if general:
+            raise InvalidInputError(
+                f"{cfg.mechanism.name}: the FE cross-check models legs whose joint axes meet; limbs {', '.join(general[:3])}"
+                f"{f' and {len(general) - 3} more' if len(general) > 3 else ''} are general legs"
+            )
         limbs = tuple(
             LimbGeometry(
                 limb.name,

@@ -9,7 +9,8 @@ reciprocal to its passive joints' twists (:func:`~parastiff.screws.split_wrench_
   force [N] puts on the platform, its force part pointing from A to B (tension
   positive). With k the actuator's stiffness, the leg's components in series at the
   length |A B| (a stated axial stiffness used as it is; a rod's E A / |A B|), the leg
-  contributes K_i = k w w^T: a platform twist D stretches the actuator by w^T D.
+  contributes K_i = k w w^T: a platform twist D stretches the actuator by w^T D. The
+  leg's force reported is its slide's force, f = k w^T D [N].
 - Fewer freedoms: the leg also transmits constraint wrenches; then the whole wrench
   system loads the leg's rod from A to B, and C_i is the rod's Euler-Bernoulli energy
   under it (axial, torsion and bending: :func:`~parastiff.stiffness.compliance.limb_compliances`),
@@ -82,6 +83,7 @@ def general_limb_set(
             platform_points,
             batch.actuated,
             lengths=lengths,
+            line_wrenches=True,  # f_i is the slide's force
             legs=tuple(limb.leg for limb in batch.limbs),
         )
     rods = tuple(limb.rod for limb in batch.limbs)

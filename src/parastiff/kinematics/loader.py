@@ -296,6 +296,14 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
             )
         last = before.joint_ids[-1]
         rod_start = (last, data.oMi[last].actInv(before.centre))
+    cones = [
+        end for end, cone in (("base_cone", spec.base_cone), ("platform_cone", spec.platform_cone)) if cone is not None and cone < np.pi
+    ]
+    if general and cones:
+        raise LimbTypeError(
+            f"{source}: {where}: its joints form {limb_type}, a general leg: its {cones[0]} is not checked (a cone is the range of a "
+            "U or S joint about the leg); limit its revolute joints in the URDF instead"
+        )
     if general and spec.leg.has_flexure:
         raise LimbTypeError(
             f"{source}: {where}: its joints form {limb_type}, a general leg, and its leg has flexure joints; "

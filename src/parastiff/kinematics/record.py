@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 from ..batch.flexure import flexure_legs
 from ..batch.geometry import BatchGeometry, best_conditioned_coordinates
 from ..batch.joint_ranges import JointRanges
+from ..batch.offset_cardans import OffsetCardans
 from ..errors import InvalidInputError
 from ..readonly import freeze, read_only
 from ..stiffness.legs import stiffness_factors
@@ -49,20 +50,21 @@ def mechanism_record(mech: Mechanism) -> BatchGeometry:
             take (:mod:`parastiff.batch.flexure`: a U joint, a segment without I or J, a rigid screw).
 
     """
-    general = [f"{limb.name} ({limb.type})" for limb in mech.limbs if limb.general]
-    if general:
-        raise InvalidInputError(
-            f"{mech.name}: the batched analyses take legs whose joint axes meet (US, UPS, SS, SPS); limbs {', '.join(general[:3])}"
-            f"{f' and {len(general) - 3} more' if len(general) > 3 else ''} are general legs: analyse them pose by pose (mech.at(pose).analyze(wrench))"
-        )
+    offset = offset_cardans(mech)
     n = len(mech.limbs)
+    if offset is not None and any(limb.flexure for limb in mech.limbs):
+        raise InvalidInputError(
+            f"{mech.name}: the batched analyses do not take offset Cardans and legs with flexure joints in one mechanism"
+        )
     legs = tuple(limb.leg for limb in mech.limbs)
     flexure = flexure_legs(legs, [limb.type for limb in mech.limbs], [limb.home_length for limb in mech.limbs], mech.limb_names)
     lo, hi = np.empty(n), np.empty(n)
     fixed = np.zeros(n, dtype=bool)
     for i, limb in enumerate(mech.limbs):
         stroke = mech.stroke(limb.name)
-        if stroke is None:
+        if limb.general:  # an offset Cardan's slide is checked on its coordinate (OffsetCardans), not on |A B|
+            lo[i], hi[i] = 0.0, np.inf
+        elif stroke is None:
             lo[i] = hi[i] = limb.home_length
             fixed[i] = True
         else:
@@ -83,6 +85,7 @@ def mechanism_record(mech: Mechanism) -> BatchGeometry:
         limb_names=mech.limb_names,
         flexure=flexure,
         joint_ranges=mech.joint_ranges,
+        offset=offset,
     )
     return replace(geometry, solved_by_default=best_conditioned_coordinates(geometry))
 
@@ -112,6 +115,8 @@ def joint_ranges(mech: Mechanism) -> JointRanges | None:
         axes[i] = (a1, a2, sign * e)
         pair = (int(start.q_index1[i]), int(start.q_index2[i]))
         names.append(tuple(_joint_name(model, q) for q in pair))
+        if mech.limbs[i].general:
+            continue  # a general leg's joints are checked on q (Mechanism.general_joint_limits, OffsetCardans)
         if max(abs(float(a1 @ a2)), abs(float(a1 @ e)), abs(float(a2 @ e))) > ORTHOGONAL:
             continue  # not a Cardan cross across the leg: the single-pose path checks its limits from q
         for k, q in enumerate(pair):
@@ -122,8 +127,8 @@ def joint_ranges(mech: Mechanism) -> JointRanges | None:
         limb_names=mech.limb_names,
         home_directions=home,
         home_directions_platform=home @ rotation,
-        base_cone=np.array([_binding(limb.base_cone) for limb in mech.limbs]),
-        platform_cone=np.array([_binding(limb.platform_cone) for limb in mech.limbs]),
+        base_cone=np.array([np.inf if limb.general else _binding(limb.base_cone) for limb in mech.limbs]),
+        platform_cone=np.array([np.inf if limb.general else _binding(limb.platform_cone) for limb in mech.limbs]),
         axes=axes,
         angle_low=low,
         angle_high=high,
@@ -143,3 +148,50 @@ def _joint_name(model: Any, q_index: int) -> str:
         if model.joints[joint_id].idx_q == q_index:
             return str(model.names[joint_id])
     return f"q[{q_index}]"
+
+
+AXIS_ACROSS_SLIDE = 1e-9
+"""|a2 . u| below which an offset Cardan's second axis counts as perpendicular to its slide (the batch's closed form needs it)."""
+
+
+def offset_cardans(mech: Mechanism) -> OffsetCardans | None:
+    """The constants of ``mech``'s offset-Cardan legs (2R-P-S, the slide across the second axis), None without general legs.
+
+    Raises:
+        InvalidInputError: a general leg of another structure (the batched analyses take
+            ideal legs and offset Cardans; the others are analysed pose by pose).
+
+    """
+    rows, table, names = [], [], []
+    home_rotation, home_position = mech.home_pose.rotation, np.asarray(mech.home_pose.position, dtype=np.float64)
+    model = mech.model
+    for i, limb in enumerate(mech.limbs):
+        if not limb.general:
+            continue
+        kinds = tuple(g.kind for g in limb.groups)
+        if kinds != ("2R", "P") or not limb.spherical_closure:
+            raise InvalidInputError(
+                f"{mech.name}: the batched analyses take legs whose joint axes meet (US, UPS, SS, SPS) and offset Cardans "
+                f"(2R-P-S); limb {limb.name} is {limb.type}: analyse it pose by pose (mech.at(pose).analyze(wrench))"
+            )
+        first, second = limb.groups[0].joints
+        slide = limb.groups[1].joints[0]
+        if abs(float(second.direction @ slide.direction)) > AXIS_ACROSS_SLIDE:
+            raise InvalidInputError(
+                f"{mech.name}: limb {limb.name} (2R-P-S): its slide {slide.name} is not perpendicular to the Cardan axis "
+                f"{second.name} (cos {float(second.direction @ slide.direction):.3g}); the batch's closed form needs it: "
+                "analyse it pose by pose (mech.at(pose).analyze(wrench))"
+            )
+        limits = []
+        for joint in (first, second, slide):
+            iq = model.joints[joint.joint_id].idx_q
+            low, high = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
+            binds = joint.kind == "P" or ((low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi)
+            limits += [low, high] if binds else [-np.inf, np.inf]
+        b0 = home_rotation @ limb.platform_point_local + home_position
+        table.append([*first.direction, *first.point, *second.direction, *second.point, *slide.direction, *b0, *limits])
+        rows.append(i)
+        names.append(limb.name)
+    if not rows:
+        return None
+    return OffsetCardans(freeze(np.array(rows, dtype=np.intp)), read_only(table), tuple(names))

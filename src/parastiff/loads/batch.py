@@ -37,10 +37,16 @@ def loaded_geometry(mech: Mechanism, gravity: ArrayLike | None = None, payload: 
 
     Raises:
         InvalidInputError: a leg link's centre of mass is off its leg axis (the closed-form
-            statics needs them on it; use ``analyze_loaded`` pose by pose).
+            statics needs them on it; use ``analyze_loaded`` pose by pose), or a general leg.
 
     """
     geometry = mech.batch_geometry
+    if geometry.offset is not None:
+        raise InvalidInputError(
+            f"{mech.name}: the loaded batch needs two-force legs; limbs {', '.join(geometry.offset.names[:3])}"
+            f"{f' and {len(geometry.offset.names) - 3} more' if len(geometry.offset.names) > 3 else ''} are offset Cardans "
+            "(analyze_many takes them; the loads only pose by pose with ideal joints)"
+        )
     model = loaded_model(mech.model, mech.platform_frame_id, payload)
     data = model.createData()
     cfg = mech.home()

@@ -39,8 +39,9 @@ class LimbSet:
         base_points, platform_points: A_i and B_i in the base frame, g x 3 [m].
         actuated: whether each limb holds an actuated joint.
         lengths: |A_i B_i| (g) [m], or None to compute them from the points.
-        line_wrenches: True when every J_i is the unit line wrench (s_i; b_i x s_i)
-            along A_i -> B_i (two-force limbs), so that the axial force is f_i itself.
+        line_wrenches: True when f_i itself is the leg's force [N]: every J_i is the unit line
+            wrench (s_i; b_i x s_i) along A_i -> B_i (two-force limbs), or the wrench of a unit
+            force of the leg's slide (general legs: the slide's force is reported).
         legs: the limbs' components in series, for the energy of each component (or None).
         component_compliances: for legs with several screws, every component's share of
             C_i, g x k x n x n (their sum is C_i; :func:`~parastiff.stiffness.flexure_legs.component_compliances`), or None.

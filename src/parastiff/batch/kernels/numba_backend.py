@@ -43,7 +43,7 @@ import numpy as np
 
 from ..joint_ranges import N_JOINT_COLUMNS, algebraic, joint_table
 from ..results import empty_outputs
-from .layout import leg_table
+from .layout import N_LEG, leg_table
 
 TBB_MIN_INTERFACE = 12060
 """TBB_runtime_interface_version numba's tbb layer needs (TBB 2021 update 6)."""
@@ -162,8 +162,14 @@ def evaluate_numba(
     if not poses.flags.writeable:  # numba would compile another specialisation for read-only input
         poses = poses.copy()
     kernel: Any = compiled.parallel if parallel else compiled.serial
-    extra = kernel_joint_ranges(geometry)
-    if geometry.flexure is None:
+    extra: tuple[Any, ...] = kernel_joint_ranges(geometry)
+    if geometry.offset is not None:  # offset-Cardan legs: their closed form beside the others (compiled_offset)
+        from . import compiled_offset as offset
+
+        kernel = offset.parallel if parallel else offset.serial
+        legs = offset_leg_table(geometry)
+        extra = (*extra, float(geometry.length_tolerance))
+    elif geometry.flexure is None:
         legs = leg_table(geometry)
     else:  # legs that carry moments: the kernel of compiled_flexure, their flexure rows beside the constants
         from . import compiled_flexure as flexure
@@ -188,6 +194,18 @@ def evaluate_numba(
             *extra,
         )
     return out
+
+
+def offset_leg_table(geometry: Any) -> np.ndarray:
+    """The legs' table with a flag and the offset-Cardan constants after the :data:`~.layout.N_LEG` columns (see :mod:`.compiled_offset`)."""
+    from ..offset_cardans import N_OFFSET
+
+    table = leg_table(geometry, N_LEG + 1 + N_OFFSET)
+    table[:, N_LEG:] = 0.0
+    rows = geometry.offset.rows
+    table[rows, N_LEG] = 1.0
+    table[rows, N_LEG + 1 :] = geometry.offset.table
+    return table
 
 
 def in_kernel_joint_ranges(geometry: Any) -> bool:

@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from ..flexure import bending_torsion_stiffness
 from ..geometry import BatchGeometry
+from ..offset_cardans import offset_lines
 from .rotations import rpy_matrices
 from .status import OK, SINGULAR, UNREACHABLE
 
@@ -58,6 +59,18 @@ def evaluate_numpy(
     """
     n_pose = poses.shape[0]
     lines, lengths, legs = limb_lines(geometry, poses)
+    offset_reached: NDArray[np.bool_] = np.ones(n_pose, dtype=bool)
+    if geometry.offset is not None:  # offset Cardans: their closed form and wrench (:mod:`..offset_cardans`)
+        rows = geometry.offset.rows
+        rotated = legs[:, rows] + geometry.base_points[rows] - poses[:, None, :3]
+        with np.errstate(all="ignore"):  # an unreachable pose's NaN is masked below
+            offset, offset_lengths, reached = offset_lines(
+                geometry.offset, geometry.base_points[rows], legs[:, rows] + geometry.base_points[rows], rotated, geometry.length_tolerance
+            )
+        finite: NDArray[np.bool_] = np.asarray(np.isfinite(offset).all(axis=2))
+        lines[:, rows] = np.where(finite[..., None], offset, 0.0)  # a leg singularity leaves K singular
+        lengths[:, rows] = offset_lengths
+        offset_reached = np.asarray((reached | ~finite).all(axis=1) & np.isfinite(offset_lengths).all(axis=1))
     scale = np.array([1.0, 1.0, 1.0, *([1.0 / geometry.characteristic_length] * 3)])
     k_limb = geometry.stiffnesses(lengths)
     scaled_lines = lines * scale
@@ -66,7 +79,7 @@ def evaluate_numpy(
         rotated = legs + geometry.base_points - poses[:, None, :3]
         k_scaled += bending_torsion_stiffness(geometry.flexure, legs, rotated) * np.outer(scale, scale)
     k_scaled = 0.5 * (k_scaled + np.swapaxes(k_scaled, 1, 2))
-    status = np.where(reachable(geometry, lengths), OK, UNREACHABLE).astype(np.int8)
+    status = np.where(reachable(geometry, lengths) & offset_reached, OK, UNREACHABLE).astype(np.int8)
     condition = np.full(n_pose, np.nan)
     vwi = np.full(n_pose, np.nan)
     deflection = np.full((n_pose, 6), np.nan)
