@@ -459,3 +459,17 @@ def test_a_crank_needs_its_servo_stiffness_and_a_named_actuator_must_be_in_the_l
     )
     with pytest.raises(parastiff.ModelFormatError, match=r"actuator_stiffness"):
         load_quietly(tmp_path / "model.sdf")
+
+
+def test_a_slide_off_the_line_of_its_joint_centres_makes_a_general_leg():
+    """leg1's slide moved 0.5 mm across itself (as duccuongvu/stewart_control's MJCF, a derivative of menagerie's, has it)."""
+    text = (MODELS / "hexapod_6ups.urdf").read_text().replace('platform_cone="75 deg"', 'platform_cone="180 deg"')
+    slide = '<joint name="leg1_p" type="prismatic">\n    <parent link="leg1_tube"/>\n    <child link="leg1_rod"/>\n    <origin rpy="0 0 0" xyz="0 0 0"/>'
+    assert slide in text
+    mech = load_mechanism_from_string(text.replace(slide, slide.replace('xyz="0 0 0"', 'xyz="0.0005 0 0"'), 1))
+    assert [limb.type for limb in mech.limbs] == ["U-P-S"] + ["UPS"] * 5
+    ideal = parastiff.load("hexapod_6ups")
+    for pose in poses_around(mech):
+        cfg = mech.at(pose)
+        assert relative(cfg.stiffness_matrix, oracle_k(mech, cfg, mech.limbs[0].rod.young, None, 0.0)) < K_RELATIVE
+        assert relative(cfg.stiffness_matrix, ideal.at(pose).stiffness_matrix) < 1e-6  # 0.5 mm: measured 2.4e-7

@@ -264,6 +264,11 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         raise ModelTopologyError(f"{source}: {where}: {exc}") from exc
     groups = group_joints(axes, tolerance)
     limb_type = infer_limb_type(_name(spec.name)[1:-1], groups, closed_by_sphere=spec.closure is not None and not fixed_end)
+    if (
+        limb_type in ("UPS", "SPS")
+        and _slide_misses(model, data, groups, end_body, end_point, spec.closure is None or fixed_end) > tolerance
+    ):
+        limb_type = "-".join(limb_type)  # a slide off the line of its joint centres: a general leg, "U-P-S"
     general = limb_type not in SUPPORTED_TYPES
     if not general and groups[0].kind not in ("U", "S"):
         raise ModelTopologyError(f"{source}: {where}: its first joint must be a U or S joint at the base")
@@ -326,6 +331,18 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         actuator_stiffness=spec.actuator_stiffness,
     )
     return limb, (end_joint, end_local), rod_start
+
+
+def _slide_misses(model: pin.Model, data: pin.Data, groups: list[JointGroup], end_body: pin.Frame, end_point, tip_in_tree: bool) -> float:
+    """How far [m] the slide's axis passes from the leg's two joint centres at q = 0 (a two-force leg needs it through both)."""
+    slide = next(j for g in groups for j in g.joints if j.kind == "P")
+    a = np.asarray(groups[0].centre)
+    if tip_in_tree:
+        b = np.asarray(groups[-1].centre)
+    else:
+        b = (data.oMi[end_body.parentJoint] * end_body.placement).act(np.asarray(end_point, dtype=np.float64))
+    u = slide.direction
+    return max(float(np.linalg.norm(np.cross(point - slide.point, u))) for point in (a, b))
 
 
 def _with_end_frame(model: pin.Model, limb: Limb, end: tuple[int, np.ndarray]) -> Limb:

@@ -55,9 +55,10 @@ class LimbResult:
 
     Attributes:
         name: limb name from the model.
-        type: limb type inferred from its joints (US, UPS, SS or SPS).
+        type: limb type inferred from its joints (US, UPS, SS, SPS, or a general leg's, e.g. 2R-P-S).
         length: distance A->B [m].
-        force: axial force in the rod [N], tension positive.
+        force: axial force in the rod [N], tension positive (a general leg: its slide's force; a
+            crank-driven one: its rod's).
         wrench_magnitudes: f_i, the magnitudes of the limb's unit screws (eq. 13) [N].
         strain_energy: U_i = f_i^T C_i f_i / 2 [J] (eq. 2).
         base_point: A, the base joint centre in the base frame [m].
