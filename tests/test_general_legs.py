@@ -473,3 +473,15 @@ def test_a_slide_off_the_line_of_its_joint_centres_makes_a_general_leg():
         cfg = mech.at(pose)
         assert relative(cfg.stiffness_matrix, oracle_k(mech, cfg, mech.limbs[0].rod.young, None, 0.0)) < K_RELATIVE
         assert relative(cfg.stiffness_matrix, ideal.at(pose).stiffness_matrix) < 1e-6  # 0.5 mm: measured 2.4e-7
+
+
+def test_the_modes_of_offset_cardans_tend_to_the_ideal_ones_linearly():
+    """Natural frequencies (K of the general legs, M_x from Pinocchio's tree): the gap is first order in the offset."""
+    ideal = parastiff.load("hexapod_6ups")
+    pose = ideal.home_pose.as_vector() + [0.01, -0.02, 0.03, 0.05, -0.03, 0.1]
+    f0 = ideal.at(pose).modes().frequencies
+    gaps = [
+        float(np.max(np.abs(load_mechanism_from_string(offset_hexapod(e)).at(pose).modes().frequencies / f0 - 1))) for e in (1e-2, 1e-3)
+    ]
+    assert 4e-3 < gaps[0] < 9e-3  # measured 6.1e-3 at 1 cm
+    assert abs(gaps[0] / gaps[1] - 10.0) < 0.2  # measured 10.06
