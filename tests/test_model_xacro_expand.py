@@ -121,7 +121,10 @@ def test_unknown_package(tmp_path, monkeypatch):
 def test_xacro_errors_are_one_line_naming_the_file(tmp_path):
     undefined = robot_file(tmp_path / "a", ROBOT.replace('<xacro:arg name="length" default="0.5"/>', ""))
     make_package(tmp_path / "a" / "deps")
-    with pytest.raises(ModelFormatError, match=r"walker\.urdf\.xacro: xacro argument 'length' is used but not given .* length:=VALUE$"):
+    with pytest.raises(
+        ModelFormatError,
+        match=r"walker\.urdf\.xacro: xacro argument 'length' is used but not given .* --xacro-arg length:=VALUE \(in Python: load\(\.\.\., xacro_args=\{'length': \.\.\.\}\)\)$",
+    ):
         expand_xacro(undefined, package_dirs=[tmp_path / "a" / "deps"])
     broken = robot_file(tmp_path / "b", '<robot xmlns:xacro="http://www.ros.org/wiki/xacro">\n<xacro:nomacro/>\n</robot>\n')
     with pytest.raises(ModelFormatError) as info:

@@ -23,7 +23,7 @@ import importlib.abc
 import importlib.util
 import os
 import sys
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -168,6 +168,7 @@ def load(
     sidecar: str | Path | None = None,
     package_dirs: Iterable[str | Path] = (),
     name: str | None = None,
+    xacro_args: Mapping[str, str | float] | None = None,
 ) -> Mechanism:
     """Load a mechanism from a built-in model name or a robot description (URDF, xacro, SDF, MJCF).
 
@@ -179,6 +180,8 @@ def load(
         package_dirs: folders holding the packages that ``$(find pkg)`` and
             ``package://pkg/...`` name.
         name: the mechanism's name (default: the built-in name, or the file's stem).
+        xacro_args: a xacro file's arguments, name -> value (``{"height": 0.5}`` is
+            ``height:=0.5`` on xacro's command line); numbers are written with repr.
 
     """
     from .importing import load_mechanism
@@ -192,10 +195,27 @@ def load(
         raise InvalidInputError(f"package_dirs must be a list of folder paths, got {package_dirs!r:.80}")
     if name is not None and not isinstance(name, str):
         raise InvalidInputError(f"name must be a string or None, got {name!r:.80}")
+    arguments = _xacro_arguments(xacro_args)
     path = resolve_model(model)
     if name is None:
         name = str(model) if str(model) in builtin_names() else path.stem
-    return load_mechanism(path, sidecar=sidecar, name=name, package_dirs=dirs)
+    return load_mechanism(path, sidecar=sidecar, name=name, package_dirs=dirs, xacro_args=arguments)
+
+
+def _xacro_arguments(xacro_args: object) -> dict[str, str] | None:
+    """``xacro_args`` checked: a mapping of argument names to strings or real numbers (None: none)."""
+    if xacro_args is None:
+        return None
+    if not isinstance(xacro_args, Mapping):
+        raise InvalidInputError(f"xacro_args must be a mapping of argument names to values, got {xacro_args!r:.80}")
+    out = {}
+    for key, value in xacro_args.items():
+        if not isinstance(key, str) or not key.isidentifier():
+            raise InvalidInputError(f"xacro_args: an argument name must be an identifier, got {key!r:.80}")
+        if isinstance(value, bool) or not isinstance(value, str | int | float):
+            raise InvalidInputError(f"xacro_args: {key} must be a string or a number, got {value!r:.80}")
+        out[key] = value if isinstance(value, str) else repr(value)
+    return out
 
 
 def _load_mechanism(

@@ -12,6 +12,7 @@ loadable as far as the tree tells.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.etree.ElementTree import Element, tostring
@@ -102,7 +103,9 @@ class Diagnosis:
         return tuple(f for f in self.findings if f.severity == "problem")
 
 
-def diagnose(path: str | Path, sidecar: str | Path | None = None, package_dirs: tuple[str, ...] = ()) -> Diagnosis:
+def diagnose(
+    path: str | Path, sidecar: str | Path | None = None, package_dirs: tuple[str, ...] = (), xacro_args: Mapping[str, str] | None = None
+) -> Diagnosis:
     """Examine a description (and its sidecar); see the module docstring.
 
     Raises:
@@ -116,7 +119,7 @@ def diagnose(path: str | Path, sidecar: str | Path | None = None, package_dirs: 
         require_regular_file(Path(sidecar), "sidecar")
     if foreign_reader(path) is not None:
         return _diagnose_foreign(path, sidecar, package_dirs)
-    text, repaired = repair_declaration(description_text(path, package_dirs))
+    text, repaired = repair_declaration(description_text(path, package_dirs, xacro_args))
     robot = parse_urdf_xml(text, source)
     findings = [Finding("note", "<?xml?>", note) for note in repaired]
     tree = _tree_copy(robot)
@@ -160,7 +163,7 @@ def diagnose(path: str | Path, sidecar: str | Path | None = None, package_dirs: 
 
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ModelRepairWarning)
-            mech = load_mechanism(path, sidecar=sidecar, package_dirs=package_dirs)
+            mech = load_mechanism(path, sidecar=sidecar, package_dirs=package_dirs, xacro_args=xacro_args)
         loaded = True
         if mech.design_rank < 6:
             findings.append(

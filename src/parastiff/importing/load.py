@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import re
 import warnings
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 from xml.etree.ElementTree import Element
 
-from ..errors import ModelFormatError, ModelRepairWarning, ParastiffError
+from ..errors import InvalidInputError, ModelFormatError, ModelRepairWarning, ParastiffError
 from ..kinematics import Mechanism, load_normalized
 from ..model import ClosureSpec, ModelExtension, has_extension, parse_urdf_xml, read_extension, read_sidecar
 from ..model.limits import read_model_text, require_regular_file, shown_path
@@ -116,19 +116,30 @@ def is_xacro(path: Path) -> bool:
     return path.name.endswith(".xacro")
 
 
-def description_text(path: str | Path, package_dirs: Iterable[str | Path] = ()) -> str:
-    """The URDF text of ``path``: the file itself, or its xacro expansion (``$(find pkg)`` through ``package_dirs``)."""
+def description_text(path: str | Path, package_dirs: Iterable[str | Path] = (), xacro_args: Mapping[str, str] | None = None) -> str:
+    """The URDF text of ``path``: the file itself, or its xacro expansion (``$(find pkg)`` through ``package_dirs``, ``xacro_args`` as NAME:=VALUE).
+
+    Raises:
+        InvalidInputError: xacro arguments given for a file that is not xacro.
+
+    """
     path = Path(path)
     if is_xacro(path):
         from ..model.xacro_expand import expand_xacro
 
         require_regular_file(path, "model file")
-        return expand_xacro(path, package_dirs)
+        return expand_xacro(path, package_dirs, xacro_args)
+    if xacro_args:
+        raise InvalidInputError(f"{path}: xacro arguments ({', '.join(sorted(xacro_args))[:80]}) given, but the file is not a .xacro file")
     return read_description(path)
 
 
 def load_mechanism(
-    path: str | Path, sidecar: str | Path | None = None, name: str | None = None, package_dirs: Iterable[str | Path] = ()
+    path: str | Path,
+    sidecar: str | Path | None = None,
+    name: str | None = None,
+    package_dirs: Iterable[str | Path] = (),
+    xacro_args: Mapping[str, str] | None = None,
 ) -> Mechanism:
     """Load a URDF (or xacro) file into a :class:`Mechanism`.
 
@@ -140,14 +151,17 @@ def load_mechanism(
         name: the mechanism's name (default: the file's stem).
         package_dirs: folders holding the packages ``$(find pkg)`` and ``package://``
             name (searched before ``ROS_PACKAGE_PATH`` and the folders above the file).
+        xacro_args: a xacro file's arguments, name -> value (as NAME:=VALUE on xacro's command line).
 
     """
     path = Path(path)
     try:
         module = foreign_reader(path)
         if module is not None:
+            if xacro_args:
+                raise InvalidInputError(f"{path}: xacro arguments given, but the file is not a .xacro file")
             return load_foreign(path, module, sidecar, name or path.stem, package_dirs)
-        text = description_text(path, package_dirs)
+        text = description_text(path, package_dirs, xacro_args)
         if sidecar is None:
             default = default_sidecar(path)
             sidecar = default if is_readable_file(default) else None

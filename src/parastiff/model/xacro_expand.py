@@ -73,7 +73,10 @@ def _message(path: Path, exc: Exception) -> str:
     for cause in _causes(exc):
         if isinstance(cause, substitution_args.ArgException):
             name = str(cause.args[0]) if cause.args else str(cause)
-            return f"{path}: xacro argument {name!r} is used but not given and has no default; give it as {name}:=VALUE"
+            return (
+                f"{path}: xacro argument {name!r} is used but not given and has no default; "
+                f"give it as --xacro-arg {name}:=VALUE (in Python: load(..., xacro_args={{{name!r}: ...}}))"
+            )
     return f"{path}: xacro failed: {_one_line(str(exc) or type(exc).__name__)}"
 
 

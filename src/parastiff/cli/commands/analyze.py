@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 from ..argparser import NumbersOption
 from ..parsing import parse_about, parse_pose, parse_vector
-from .common import add_load_arguments, add_model_argument, add_pose_wrench_arguments, print_json
+from .common import add_load_arguments, add_model_argument, add_pose_wrench_arguments, load_model, print_json
 
 ABOUT_HELP = (
     "x,y,z [m] in the platform frame, or a link's name: K, D and the wrench are about that point (default: the platform reference point)"
@@ -38,7 +38,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
-    from ... import load
     from ...reports.analysis import analysis_payload
     from ..loads import loaded_analysis, loads_report
     from ..report import breakdown_report, stiffness_report
@@ -46,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     wrench = parse_vector(args.wrench, 6, "--wrench")
     pose = None if args.pose is None else parse_pose(args.pose)
     about = parse_about(args.about)
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     cfg = mech.at(mech.home_pose if pose is None else pose)
     point = cfg.reference(about, "--about")
     result = cfg.analyze(wrench, about=None if about is None else point)

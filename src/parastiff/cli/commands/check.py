@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 
-from .common import add_package_dir_argument, print_json
+from .common import add_package_dir_argument, add_xacro_argument, print_json, xacro_arguments
 
 EXIT_PROBLEMS = 1
 
@@ -16,9 +16,10 @@ EXIT_PROBLEMS = 1
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("check", help="report every problem of a robot description and print a sidecar skeleton")
-    p.add_argument("file", help="a URDF (or .xacro) file")
+    p.add_argument("file", help="a URDF, xacro, SDF or MJCF file")
     p.add_argument("--sidecar", default=None, help="TOML file with closures, limbs and platform (default: <stem>.parastiff.toml beside it)")
     add_package_dir_argument(p)
+    add_xacro_argument(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(handler=run)
 
@@ -27,7 +28,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
     from ...importing.doctor import diagnose
 
-    report = diagnose(args.file, sidecar=args.sidecar, package_dirs=tuple(args.package_dir))
+    report = diagnose(args.file, sidecar=args.sidecar, package_dirs=tuple(args.package_dir), xacro_args=xacro_arguments(args))
     if args.json:
         print_json(
             {

@@ -8,12 +8,16 @@ minus (``--pose -0.01,0,0.43,0,0,0``).
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from ... import conventions
 from ...model.builtin import DEFAULT_MODEL
 from ...reports.jsonout import print_json
 from ..argparser import NumbersOption
 from ..parsing import GRAVITY_ALONE
+
+if TYPE_CHECKING:
+    from ...kinematics import Mechanism
 
 DEFAULT_WRENCH = ",".join(f"{v:g}" for v in conventions.DEFAULT_WRENCH)  # "0,0,-1,0,0,0"
 """The wrench of every subcommand unless --wrench is given: 1 N downwards [N, N m]."""
@@ -25,10 +29,49 @@ POSE_HELP = (
 
 
 def add_model_argument(parser: argparse.ArgumentParser) -> None:
-    """Positional MODEL: a built-in name or a URDF path."""
-    parser.add_argument("model", nargs="?", default=DEFAULT_MODEL, help=f"built-in model name or URDF path (default: {DEFAULT_MODEL})")
-    parser.add_argument("--sidecar", default=None, help="TOML file with closures, limbs and platform for a URDF without them")
+    """Positional MODEL: a built-in name or a description file (URDF, xacro, SDF, MJCF)."""
+    parser.add_argument(
+        "model",
+        nargs="?",
+        default=DEFAULT_MODEL,
+        help=f"built-in model name, or a URDF, xacro, SDF or MJCF file (default: {DEFAULT_MODEL})",
+    )
+    parser.add_argument("--sidecar", default=None, help="TOML file with closures, limbs and platform for a description without them")
     add_package_dir_argument(parser)
+    add_xacro_argument(parser)
+
+
+def add_xacro_argument(parser: argparse.ArgumentParser) -> None:
+    """--xacro-arg NAME:=VALUE (repeatable): a xacro file's arguments."""
+    parser.add_argument(
+        "--xacro-arg",
+        metavar="NAME:=VALUE",
+        action="append",
+        type=xacro_argument,
+        default=[],
+        help="an argument of a .xacro model, as on xacro's command line (repeatable)",
+    )
+
+
+def xacro_argument(text: str) -> tuple[str, str]:
+    """NAME:=VALUE as (NAME, VALUE); argparse reports the ValueError as a bad --xacro-arg."""
+    name, sep, value = text.partition(":=")
+    if not sep or not name.strip().isidentifier():
+        raise argparse.ArgumentTypeError(f"expected NAME:=VALUE, got {text[:80]!r}")
+    return name.strip(), value
+
+
+def xacro_arguments(args: argparse.Namespace) -> dict[str, str] | None:
+    """The --xacro-arg values of a parsed command line (the last of a name repeated), None without any."""
+    pairs = getattr(args, "xacro_arg", None) or []
+    return dict(pairs) or None
+
+
+def load_model(args: argparse.Namespace) -> Mechanism:
+    """The mechanism a command's MODEL, --sidecar, --package-dir and --xacro-arg name."""
+    from ... import load
+
+    return load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir, xacro_args=xacro_arguments(args))
 
 
 def add_package_dir_argument(parser: argparse.ArgumentParser) -> None:
@@ -99,6 +142,9 @@ __all__ = [
     "add_gravity_payload_arguments",
     "add_load_arguments",
     "add_model_argument",
+    "add_xacro_argument",
+    "load_model",
+    "xacro_arguments",
     "add_package_dir_argument",
     "add_pose_argument",
     "add_pose_wrench_arguments",

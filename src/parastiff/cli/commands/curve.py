@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ...errors import InvalidInputError
 from ..parsing import parse_gravity, parse_payload, parse_pose, parse_vector
-from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, print_json
+from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, load_model, print_json
 
 MAX_SAMPLES = 100_000
 
@@ -46,7 +46,6 @@ def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
     import numpy as np
 
-    from ... import load
     from ...workspace.curve_plot import save_curve
     from .map import _check_output_base
 
@@ -55,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     pose = None if args.pose is None else parse_pose(args.pose)
     gravity = parse_gravity(args.gravity)
     payload = parse_payload(args.payload, gravity)
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     base = Path(args.out) if args.out else Path(f"{mech.name}_curve")
     _check_output_base(base)
     cfg = mech.at(mech.home_pose if pose is None else pose)

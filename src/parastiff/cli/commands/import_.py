@@ -5,15 +5,16 @@ from __future__ import annotations
 import argparse
 import sys
 
-from .common import add_package_dir_argument
+from .common import add_package_dir_argument, add_xacro_argument, xacro_arguments
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     """Register the subcommand."""
     p = sub.add_parser("import", help="write a normalised parastiff URDF from a robot description and its sidecar")
-    p.add_argument("file", help="a URDF (or .xacro) file")
+    p.add_argument("file", help="a URDF, xacro, SDF or MJCF file")
     p.add_argument("--sidecar", default=None, help="TOML file with closures, limbs and platform (default: <stem>.parastiff.toml beside it)")
     add_package_dir_argument(p)
+    add_xacro_argument(p)
     p.add_argument("-o", "--output", required=True, help="the URDF to write (written whole or not at all)")
     p.set_defaults(handler=run)
 
@@ -31,10 +32,12 @@ def run(args: argparse.Namespace) -> int:
     if sidecar is None and default_sidecar(path).exists():
         sidecar = default_sidecar(path)
     module = foreign_reader(path)
-    if module is not None:
+    xacro_args = xacro_arguments(args)
+    if module is not None and not xacro_args:
         normalized = normalized_foreign(path, module, sidecar, args.package_dir)
-    else:
-        normalized = normalized_description(description_text(path, args.package_dir), str(path), sidecar, looked_for=default_sidecar(path))
+    else:  # a URDF or xacro file (xacro arguments for another file are refused there)
+        text = description_text(path, args.package_dir, xacro_args)
+        normalized = normalized_description(text, str(path), sidecar, looked_for=default_sidecar(path))
     load_mechanism_from_string(normalized.text, source=args.output, name=path.stem)  # refuse what would not load
     written = write_text(args.output, normalized.text)
     for note in normalized.notes:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 
-from .common import add_model_argument, print_json
+from .common import add_model_argument, load_model, print_json
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -22,9 +22,7 @@ ROUNDING_MISS = 1e-12
 
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
-    from ... import load
-
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     info = mech.info()
     if args.json:
         print_json(info)

@@ -13,7 +13,7 @@ import sys
 
 from ...errors import InvalidInputError
 from ..parsing import check_count, parse_pose, parse_vector
-from .common import add_model_argument, add_pose_argument, add_wrench_argument
+from .common import add_model_argument, add_pose_argument, add_wrench_argument, load_model
 
 POSE_HELP = "initial pose x,y,z,roll,pitch,yaw [m, rad; pi/9 accepted] (default: the model's home pose); the page's URL carries it after"
 
@@ -40,7 +40,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
-    from ... import load
     from ...inspector import Inspector
     from ...inspector.server import serve
     from ...viewer import ViewerSession, VisualModel
@@ -53,7 +52,7 @@ def run(args: argparse.Namespace) -> int:
     host = LOOPBACK if args.host is None else args.host
     check_host(host, "--host")
     wrench = parse_vector(args.wrench, 6, "--wrench")
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     pose = None
     if args.pose is not None:
         given = parse_pose(args.pose)

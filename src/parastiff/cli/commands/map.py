@@ -13,7 +13,7 @@ from ...errors import InvalidInputError
 from ...reports.jsonout import NO_REGULAR_POSE, ZERO_WRENCH_VWI, undefined
 from ..argparser import NumbersOption
 from ..parsing import parse_gravity, parse_number, parse_payload, parse_vector
-from .common import add_model_argument, add_wrench_argument, print_json
+from .common import add_model_argument, add_wrench_argument, load_model, print_json
 
 PROGRESS_FROM = 1_000_000
 """Grids of at least this many poses show a progress bar (when stderr is a terminal, or with --progress)."""
@@ -95,7 +95,6 @@ def _steps(text: str) -> tuple[int, int]:
 
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
-    from ... import load
     from ...batch.kernels.status import OK
     from ...workspace.maps import save_map, vwi_map
     from ...workspace.progress import ProgressBar
@@ -104,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
     steps = _steps(args.steps)
     ranges = _ranges(args.range, args.plane)
     given = {name: parse_number(getattr(args, name), f"--{name}") for name in POSE_COORDINATES if getattr(args, name) is not None}
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     fixed = mech.home_pose.as_vector()
     for name, value in given.items():
         fixed[POSE_COORDINATES.index(name)] = value

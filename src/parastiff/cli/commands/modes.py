@@ -6,7 +6,7 @@ import argparse
 from typing import TYPE_CHECKING
 
 from ..parsing import parse_gravity, parse_payload, parse_pose
-from .common import add_gravity_payload_arguments, add_model_argument, add_pose_argument, print_json
+from .common import add_gravity_payload_arguments, add_model_argument, add_pose_argument, load_model, print_json
 
 if TYPE_CHECKING:
     from ... import Configuration
@@ -37,10 +37,8 @@ def modes_of(cfg: Configuration, args: argparse.Namespace) -> ModesResult:
 
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
-    from ... import load
-
     pose = None if args.pose is None else parse_pose(args.pose)
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     cfg = mech.at(mech.home_pose if pose is None else pose)
     modes = modes_of(cfg, args)
     if args.json:

@@ -5,11 +5,10 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ... import load
 from ...errors import InvalidInputError
 from ...model.builtin import DEFAULT_MODEL
 from ..parsing import check_count, check_number, parse_gravity, parse_payload, parse_pose, parse_vector
-from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, print_json
+from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, load_model, print_json
 
 MAX_ELEMENTS_PER_LIMB = 1000
 """Most beam elements along a limb (--elements-per-limb); the FE agreement converges long before."""
@@ -109,7 +108,7 @@ def run(args: argparse.Namespace) -> int:
             raise InvalidInputError("--effects needs --paper")
         wrench = parse_vector(args.wrench, 6, "--wrench")
         pose = None if args.pose is None else parse_pose(args.pose)
-        mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+        mech = load_model(args)
         cfg = mech.at(mech.home_pose if pose is None else pose)
         checks = [compare(cfg, wrench, options, label="pose")]
         model_name = mech.name
@@ -162,7 +161,7 @@ def _run_nonlinear(args: argparse.Namespace) -> int:
     opensees()
     wrench = parse_vector(args.wrench, 6, "--wrench")
     pose = None if args.pose is None else parse_pose(args.pose)
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     cfg = mech.at(mech.home_pose if pose is None else pose)
     result = compare_nonlinear(cfg, wrench, args.steps)
     if args.json:
@@ -195,7 +194,7 @@ def _run_gravity(args: argparse.Namespace) -> int:
     payload = parse_payload(args.payload, given)
     opensees()
     pose = None if args.pose is None else parse_pose(args.pose)
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     cfg = mech.at(mech.home_pose if pose is None else pose)
     result = compare_gravity(cfg, gravity, payload)
     if args.json:
@@ -234,7 +233,7 @@ def _run_modes(args: argparse.Namespace) -> int:
     carried = None if args.payload is None else Payload.parse(args.payload)
     opensees()
     pose = None if args.pose is None else parse_pose(args.pose)
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     cfg = mech.at(mech.home_pose if pose is None else pose)
     result = compare_modes(cfg, carried)
     if args.json:

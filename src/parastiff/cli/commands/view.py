@@ -21,10 +21,9 @@ from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
-from ... import load
 from ...errors import InvalidInputError
 from ..parsing import parse_pose, parse_vector
-from .common import DEFAULT_WRENCH, add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments
+from .common import DEFAULT_WRENCH, add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, load_model
 
 DEFAULT_FRAMES = 30
 MODE_REPETITIONS = 1000
@@ -113,7 +112,7 @@ def run(args: argparse.Namespace) -> int:
     options = SceneOptions(
         force_scale=args.force_scale, deflection_scale=args.deflection_scale, ghost=not args.no_ghost, color_by=args.color_by
     )
-    mech = load(args.model, sidecar=args.sidecar, package_dirs=args.package_dir)
+    mech = load_model(args)
     start: Any = mech.home_pose.as_vector() if args.pose is None else parse_pose(args.pose)
     visuals = VisualModel(mech, package_dirs=args.package_dir)  # once: its warning (missing meshes) is printed once
 
