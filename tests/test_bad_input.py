@@ -36,8 +36,11 @@ def test_external_entity_is_refused():
 
 def test_closure_naming_a_missing_link(paper_text):
     text = paper_text.replace('<link1 link="leg3_rod"', '<link1 link="leg3_rodd"', 1)
-    with pytest.raises(parastiff.ModelTopologyError, match=r"leg3_s.*link1.*'leg3_rodd'.*links: base"):
+    with pytest.raises(parastiff.ModelTopologyError, match=r"leg3_s.*link1.*'leg3_rodd'.*which is not in the URDF; nearest: leg3_rod, "):
         load_mechanism_from_string(text)
+    far = paper_text.replace('<link1 link="leg3_rod"', '<link1 link="zz"', 1)
+    with pytest.raises(parastiff.ModelTopologyError, match=r"'zz', which is not in the URDF; links: base, "):
+        load_mechanism_from_string(far)  # nothing near: the model's links
 
 
 def test_closure_points_that_do_not_coincide_are_assembled(paper_text):

@@ -282,3 +282,47 @@ def test_unknown_sidecar_keys_are_refused_with_the_keys_read(tmp_path, ups_text)
     (tmp_path / "tree.parastiff.toml").write_text(sidecar_from(ups_text).replace('link = "platform"', 'link = "platform"\nlnk = "x"', 1))
     with pytest.raises(parastiff.ModelFormatError, match=r"\[platform\]: unknown key 'lnk'; keys read there: link, xyz, create"):
         parastiff.load(urdf)
+
+
+# A mistake in a sidecar is reported against the sidecar: its table, its key, the nearest valid names.
+def sidecar_with(tmp_path, old: str, new: str):
+    folder = tmp_path / "mlayek21"
+    source = Path(__file__).parent / "data" / "third_party" / "mlayek21_stewart"
+    folder.mkdir()
+    for name in ("Stewart.urdf", "Stewart.parastiff.toml"):
+        (folder / name).write_text((source / name).read_text())
+    sidecar = folder / "Stewart.parastiff.toml"
+    text = sidecar.read_text()
+    assert old in text
+    sidecar.write_text(text.replace(old, new, 1))
+    return folder / "Stewart.urdf", sidecar
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "expected"),
+    [
+        (
+            'link1 = "J1B_1"',
+            'link1 = "J1B_1x"',
+            "[[closure]] name = \"leg1_weld\": link1 = 'J1B_1x' is not a link of {urdf}; nearest: J1B_1, ",
+        ),
+        (
+            'closure = "leg2_weld"',
+            'closure = "leg2_wled"',
+            "[[limb]] name = \"leg2\": closure = 'leg2_wled' is not a [[closure]] (nearest: leg2_weld, ",
+        ),
+    ],
+)
+def test_a_sidecar_mistake_names_the_sidecar_its_table_key_and_the_nearest_names(tmp_path, capsys, old, new, expected):
+    from parastiff.cli import main
+
+    urdf, sidecar = sidecar_with(tmp_path, old, new)
+    line = f"{sidecar}: " + expected.format(urdf=urdf)
+    with pytest.raises(parastiff.ModelTopologyError) as error:
+        parastiff.load(urdf)
+    assert str(error.value).startswith(line)
+    assert main(["analyze", str(urdf)]) == 2
+    err = [row for row in capsys.readouterr().err.strip().splitlines() if not row.startswith("parastiff: warning: ")]  # repair notes
+    assert len(err) == 1 and err[0].startswith("parastiff: error: " + line)
+    assert main(["check", str(urdf)]) == 1
+    assert f"  problem: {line}" in capsys.readouterr().out

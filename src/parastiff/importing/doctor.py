@@ -23,7 +23,7 @@ import pinocchio as pin
 from ..errors import ModelFormatError, ModelRepairWarning, ParastiffError
 from ..kinematics.joints import group_joints, joint_axis, joint_kind
 from ..kinematics.urdf_model import build_pinocchio_model
-from ..model import has_extension, parse_urdf_xml, read_extension, read_sidecar
+from ..model import ModelExtension, has_extension, parse_urdf_xml, read_extension, read_sidecar
 from ..model.limits import require_regular_file
 from ..model.spec import DEFAULT_AXIS_TOLERANCE
 from ..model.xml_extension import EXTENSION_TAGS
@@ -156,7 +156,7 @@ def diagnose(
                 legs, candidate = read_legs(model, suggested_tolerance(max(misses)))
             return Diagnosis(source, tuple(findings), legs, candidate, False, sidecar_skeleton(legs, candidate, max(misses, default=0.0)))
         return Diagnosis(source, tuple(findings), legs, candidate)
-    findings += _extension_findings(model, extension)
+    findings += _extension_findings(model, extension, source)
     loaded = False
     try:
         from .load import load_mechanism
@@ -318,21 +318,24 @@ def suggested_tolerance(miss: float) -> float:
     return float(np.ceil(round(doubled / 10**exponent, 9)) * 10**exponent)
 
 
-def _extension_findings(model: pin.Model, extension: object) -> list[Finding]:
+def _extension_findings(model: pin.Model, extension: ModelExtension, source: str) -> list[Finding]:
     out = []
-    links = {f.name for f in model.frames if f.type == pin.FrameType.BODY}
-    ext = extension  # ModelExtension
-    platform = ext.platform  # type: ignore[attr-defined]
+    ordered = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
+    links = set(ordered)
+    ext = extension
+    platform = ext.platform
     if not platform.create and platform.link not in links:
-        out.append(Finding("problem", "platform", f"link {platform.link!r} is not in the URDF; use create = true to add it"))
-    closure_names = {c.name for c in ext.closures}  # type: ignore[attr-defined]
-    for closure in ext.closures:  # type: ignore[attr-defined]
+        where = "[platform]" if ext.sidecar is not None else "<platform>"
+        file, message = ext.missing_link_parts(source, where, "link", platform.link, ordered)
+        out.append(Finding("problem", file, f"{message}; or create = true to add it"))
+    closure_names = {c.name for c in ext.closures}
+    for closure in ext.closures:
         for end, link in (("link1", closure.link1), ("link2", closure.link2)):
             if link not in links and not (platform.create and link == platform.link):
-                out.append(Finding("problem", f"{closure.label} {end}", f"names link {link!r}, which is not in the URDF"))
-    for limb in ext.limbs:  # type: ignore[attr-defined]
+                out.append(Finding("problem", *ext.missing_link_parts(source, closure.label, end, link, ordered)))
+    for limb in ext.limbs:
         if limb.closure is not None and limb.closure not in closure_names:
-            out.append(Finding("problem", limb.label, limb.closure_reference(ext.closures)))  # type: ignore[attr-defined]
+            out.append(Finding("problem", ext.defined_in(limb.label, source), limb.closure_reference(ext.closures)))
     return out
 
 

@@ -159,9 +159,7 @@ def _closures_at(model: pin.Model, extension: ModelExtension, q: np.ndarray, sou
     for closure in extension.closures:
         for end, link in (("link1", closure.link1), ("link2", closure.link2)):
             if not model.existBodyName(link):
-                raise ModelTopologyError(
-                    f"{source}: {closure.label} {end} names link {quoted(link, 40, chr(39))}, which is not in the URDF; links: {listed(links)}"
-                )
+                raise ModelTopologyError(extension.missing_link(source, closure.label, end, link, links))
         frame1 = model.frames[model.getBodyId(closure.link1)]
         frame2 = model.frames[model.getBodyId(closure.link2)]
         rotation1 = pin.rpy.rpyToMatrix(*closure.rpy1) if closure.rpy1 is not None else np.eye(3)

@@ -50,12 +50,12 @@ def load_normalized(text: str, extension: ModelExtension, source: str, name: str
 def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: str) -> Mechanism:
     links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
 
-    def body(link: str, where: str) -> pin.Frame:
+    def body(link: str, where: str, key: str) -> pin.Frame:
         if not model.existBodyName(link):
-            raise ModelTopologyError(f"{source}: {where} names link {_name(link)}, which is not in the URDF; links: {listed(links)}")
+            raise ModelTopologyError(extension.missing_link(source, where, key, link, links))
         return model.frames[model.getBodyId(link)]
 
-    platform_body = body(extension.platform.link, "<platform>")
+    platform_body = body(extension.platform.link, "[platform]" if extension.sidecar is not None else "<platform>", "link")
     platform_joint = platform_body.parentJoint
     ref_placement = platform_body.placement * pin.SE3(np.eye(3), np.array(extension.platform.point))
     platform_frame = model.addFrame(pin.Frame(PLATFORM_FRAME, platform_joint, ref_placement, pin.FrameType.OP_FRAME), False)
@@ -67,8 +67,8 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
     closure_order = {}
     for closure in extension.closures:
         where = closure.label
-        link1 = body(closure.link1, where + " link1")
-        link2 = body(closure.link2, where + " link2")
+        link1 = body(closure.link1, where, "link1")
+        link2 = body(closure.link2, where, "link2")
         if link2.parentJoint != platform_joint:
             raise ModelTopologyError(
                 f"{source}: {where}: link2 {_name(closure.link2)} is not rigidly attached to the platform link {_name(extension.platform.link)}"
@@ -194,7 +194,7 @@ def _check_limb_names(extension: ModelExtension, source: str) -> None:
     closures = [c.name for c in extension.closures]
     for spec in extension.limbs:
         if spec.closure is not None and spec.closure not in closures:
-            raise ModelTopologyError(f"{source}: {spec.closure_reference(extension.closures)}")
+            raise ModelTopologyError(f"{extension.defined_in(spec.label, source)}: {spec.closure_reference(extension.closures)}")
     used = [s.closure for s in extension.limbs if s.closure is not None]
     dup = {c for c in used if used.count(c) > 1}
     if dup:

@@ -137,6 +137,7 @@ def extension_from_mapping(data: dict[str, Any], source: str, platform_required:
         axis_tolerance=tolerance,
         assembly=_assembly(data.get("assembly", {}), source),
         source_format="sidecar",
+        sidecar=source,
     )
 
 

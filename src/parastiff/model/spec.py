@@ -7,6 +7,7 @@ These records are what the XML elements (``<loop_closure>``, ``<limb>``,
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -159,12 +160,13 @@ class LimbSpec:
 
     def closure_reference(self, closures: tuple[ClosureSpec, ...]) -> str:
         """The phrase naming this limb's closure attribute, in the file's own words, and what would be accepted."""
-        names = listed(c.name for c in closures) or "none"
+        from difflib import get_close_matches
+
+        near = get_close_matches(str(self.closure), [c.name for c in closures], n=3, cutoff=0.6)
+        names = f"nearest: {', '.join(near)}" if near else "closures: " + (listed(c.name for c in closures) or "none")
         if self.where.startswith("[[limb]]"):
-            return f"{self.label}: closure = {quoted(self.closure, 40, chr(39))} is not a [[closure]] (closures: {names})"
-        return (
-            f"{self.label}: attribute closure names {quoted(self.closure, 40, chr(39))}, which is not a <loop_closure>; closures: {names}"
-        )
+            return f"{self.label}: closure = {quoted(self.closure, 40, chr(39))} is not a [[closure]] ({names})"
+        return f"{self.label}: attribute closure names {quoted(self.closure, 40, chr(39))}, which is not a <loop_closure>; {names}"
 
 
 @dataclass(frozen=True)
@@ -196,6 +198,7 @@ class ModelExtension:
         assembly: joint name -> value [rad or m] of the configuration the loops are
             assembled from (the others 0).
         source_format: "urdf" (extension elements) or "sidecar", for messages.
+        sidecar: the sidecar file the tables came from (as messages show it), or None.
 
     """
 
@@ -206,6 +209,31 @@ class ModelExtension:
     axis_tolerance: float | None = None
     assembly: tuple[tuple[str, float], ...] = ()
     source_format: str = "urdf"
+    sidecar: str | None = None
+
+    def defined_in(self, where: str, model_source: str) -> str:
+        """The file an entry named ``where`` (its label) was written in: the sidecar for its tables, else the model."""
+        return self.sidecar if self.sidecar is not None and where.startswith("[") else model_source
+
+    def missing_link(self, model_source: str, where: str, key: str, link: str, links: Sequence[str]) -> str:
+        """The message for ``key`` of the entry ``where`` naming ``link``, which the model (``links``) does not have.
+
+        It names the file that holds the mistake (the sidecar for its tables), the entry and its key, and the
+        links nearest the name (or the model's first links when none is near).
+        """
+        file, text = self.missing_link_parts(model_source, where, key, link, links)
+        return f"{file}: {text}"
+
+    def missing_link_parts(self, model_source: str, where: str, key: str, link: str, links: Sequence[str]) -> tuple[str, str]:
+        """:meth:`missing_link` as (the file that holds the mistake, the rest of the message)."""
+        from difflib import get_close_matches
+
+        near = get_close_matches(link, list(links), n=3, cutoff=0.6)
+        names = f"nearest: {', '.join(near)}" if near else f"links: {listed(links)}"
+        shown = quoted(link, 40, "'")
+        if self.sidecar is not None and where.startswith("["):
+            return self.sidecar, f"{where}: {key} = {shown} is not a link of {model_source}; {names}"
+        return model_source, f"{where} {key} names link {shown}, which is not in the URDF; {names}"
 
     def closure(self, name: str) -> ClosureSpec:
         """Return the closure called ``name``."""
