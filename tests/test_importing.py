@@ -10,10 +10,12 @@ in tests/test_foreign_descriptions.py.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -326,3 +328,33 @@ def test_a_sidecar_mistake_names_the_sidecar_its_table_key_and_the_nearest_names
     assert len(err) == 1 and err[0].startswith("parastiff: error: " + line)
     assert main(["check", str(urdf)]) == 1
     assert f"  problem: {line}" in capsys.readouterr().out
+
+
+def test_the_base_is_never_guessed_as_the_platform(tmp_path, capsys):
+    """Legs only (no platform link) on a base with mounts bolted to it: the guess is none, and the skeleton creates one."""
+    from parastiff.cli import main
+
+    source = Path(__file__).parent / "data" / "third_party" / "generated_legs_only" / "loop_hexapod.urdf"
+    text = source.read_text()
+    mounts = "".join(
+        f'<link name="mount{i}"/><joint name="mount{i}_fixed" type="fixed"><parent link="base"/><child link="mount{i}"/>'
+        f'<origin xyz="{0.1 * i} 0 0"/></joint>'
+        for i in range(1, 7)
+    )
+    path = tmp_path / "mounted.urdf"
+    path.write_text(text.replace("</robot>", mounts + "</robot>"))
+    assert main(["check", str(path), "--json"]) == 1
+    report = json.loads(capsys.readouterr().out)
+    assert report["platform_candidate"] is None
+    assert "create = true" in report["sidecar_skeleton"] and 'link2 = "base"' not in report["sidecar_skeleton"]
+
+
+def test_check_reports_the_platform_the_sidecar_names(tmp_path, capsys):
+    from parastiff.cli import main
+
+    folder = Path(__file__).parent / "data" / "third_party" / "generated_legs_only"
+    for name in ("loop_hexapod.urdf", "loop_hexapod.parastiff.toml"):
+        (tmp_path / name).write_text((folder / name).read_text())
+    main(["check", str(tmp_path / "loop_hexapod.urdf")])
+    named = tomllib.loads((folder / "loop_hexapod.parastiff.toml").read_text())["platform"]["link"]
+    assert capsys.readouterr().out.splitlines()[0].endswith(f"platform link: {named}")

@@ -140,6 +140,8 @@ def diagnose(
             findings.append(Finding("problem", "sidecar" if sidecar is not None else "extension", str(exc)))
     tolerance = extension.axis_tolerance if extension is not None and extension.axis_tolerance is not None else None
     legs, candidate = read_legs(model, tolerance)
+    if extension is not None and extension.platform.link:  # the file or sidecar names it: that is the platform
+        candidate = extension.platform.link
     findings += [f for leg in legs for f in _leg_findings(leg)]
     if extension is None:
         if sidecar is None and not has_extension(robot):
@@ -212,7 +214,8 @@ def read_legs(model: pin.Model, tolerance: float | None = None) -> tuple[tuple[L
 
     The candidate is the body on a floating joint, else the body with the most
     bodies rigidly attached to it at the end of one chain (the platform a CAD
-    export hangs from one leg), else None.
+    export hangs from one leg), else None. The base (a body fixed to the root, the
+    legs' mounts bolted to it) is never the platform.
     """
     data = model.createData()
     pin.framesForwardKinematics(model, data, pin.neutral(model))
@@ -229,7 +232,8 @@ def read_legs(model: pin.Model, tolerance: float | None = None) -> tuple[tuple[L
     else:  # the body with the most links bolted to it (fixed joints), at least three
         attached: dict[int, int] = {}
         for frame in model.frames:
-            if frame.type == pin.FrameType.FIXED_JOINT and model.frames[frame.parentFrame].type == pin.FrameType.BODY:
+            parent = model.frames[frame.parentFrame]
+            if frame.type == pin.FrameType.FIXED_JOINT and parent.type == pin.FrameType.BODY and parent.parentJoint != 0:
                 attached[frame.parentFrame] = attached.get(frame.parentFrame, 0) + 1
         best = max(attached, key=lambda f: attached[f], default=None)
         candidate = model.frames[best].name if best is not None and attached[best] >= 3 else None
