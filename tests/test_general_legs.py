@@ -485,3 +485,18 @@ def test_the_modes_of_offset_cardans_tend_to_the_ideal_ones_linearly():
     ]
     assert 4e-3 < gaps[0] < 9e-3  # measured 6.1e-3 at 1 cm
     assert abs(gaps[0] / gaps[1] - 10.0) < 0.2  # measured 10.06
+
+
+def test_a_home_pose_outside_the_strokes_is_flagged_and_the_refusal_asks_for_a_pose(capsys):
+    """HadiYd's slides start at 0.1 m: its zero configuration is out of every stroke."""
+    from parastiff.cli import main
+
+    mech = load_quietly(HADIYD)
+    assert mech.home_outside_strokes == tuple(f"leg{i}" for i in range(1, 7))
+    assert parastiff.load("paper_6sps").home_outside_strokes == ()
+    assert main(["info", str(HADIYD)]) == 0
+    assert "home pose: outside the strokes of leg1, leg2, leg3, leg4 and 2 more" in capsys.readouterr().out
+    assert main(["analyze", str(HADIYD)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert err.endswith("that is the model's home pose (its zero configuration): give a pose inside the strokes with --pose")
+    assert main(["analyze", str(HADIYD), "--pose", "0,0,2.3,0,0,0"]) == 0

@@ -332,7 +332,8 @@ class Mechanism:
     def info(self) -> dict[str, Any]:
         """Summary of the mechanism: limbs, types, joints, mobility (JSON-ready).
 
-        Per limb, ``general`` says whether it is a general leg (analysed from its joint twists,
+        ``home_outside_strokes`` lists the limbs whose slide cannot be at its zero coordinate (the
+        home pose is out of their stroke). Per limb, ``general`` says whether it is a general leg (analysed from its joint twists,
         ``actuator_range`` its actuated joint's limits [m or rad]), ``axis_miss`` [m] the largest distance by which the revolute axes of one of
         its U or S joints miss each other in the file, and ``axis_tolerance`` [m] the distance
         within which they were taken to meet (the joint analysed as ideal).
@@ -367,9 +368,23 @@ class Mechanism:
                 }
                 for limb in self.limbs
             ],
+            "home_outside_strokes": list(self.home_outside_strokes),
             "design_rank": self.design_rank,
             "singular_design": self.design_rank < 6,
         }
+
+    @cached_property
+    def home_outside_strokes(self) -> tuple[str, ...]:
+        """The limbs whose actuated slide's limits exclude its zero coordinate: the model's home pose is out of their stroke."""
+        out = []
+        for limb in self.limbs:
+            j = limb.actuated_joint_id
+            if j is None or limb.revolute_actuator:
+                continue
+            iq = self.model.joints[j].idx_q
+            if self.model.lowerPositionLimit[iq] > LENGTH_TOLERANCE or self.model.upperPositionLimit[iq] < -LENGTH_TOLERANCE:
+                out.append(limb.name)
+        return tuple(out)
 
     def closure_jacobian(self, q: ArrayLike, model: pin.Model | None = None, data: pin.Data | None = None) -> NDArray[np.float64]:
         """J_c, the closures' Jacobian at ``q`` over all of v (base axes; 3 rows per point closure, 6 per weld).

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 from ..argparser import NumbersOption
 from ..parsing import parse_about, parse_pose, parse_vector
-from .common import add_load_arguments, add_model_argument, add_pose_wrench_arguments, load_model, print_json
+from .common import add_load_arguments, add_model_argument, add_pose_wrench_arguments, configuration_at, load_model, print_json
 
 ABOUT_HELP = (
     "x,y,z [m] in the platform frame, or a link's name: K, D and the wrench are about that point (default: the platform reference point)"
@@ -46,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
     pose = None if args.pose is None else parse_pose(args.pose)
     about = parse_about(args.about)
     mech = load_model(args)
-    cfg = mech.at(mech.home_pose if pose is None else pose)
+    cfg = configuration_at(mech, pose)
     point = cfg.reference(about, "--about")
     result = cfg.analyze(wrench, about=None if about is None else point)
     loaded = loaded_analysis(cfg, wrench, args, None if about is None else point)

@@ -8,7 +8,7 @@ minus (``--pose -0.01,0,0.43,0,0,0``).
 from __future__ import annotations
 
 import argparse
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from ... import conventions
 from ...model.builtin import DEFAULT_MODEL
@@ -17,7 +17,7 @@ from ..argparser import NumbersOption
 from ..parsing import GRAVITY_ALONE
 
 if TYPE_CHECKING:
-    from ...kinematics import Mechanism
+    from ...kinematics import Configuration, Mechanism
 
 DEFAULT_WRENCH = ",".join(f"{v:g}" for v in conventions.DEFAULT_WRENCH)  # "0,0,-1,0,0,0"
 """The wrench of every subcommand unless --wrench is given: 1 N downwards [N, N m]."""
@@ -65,6 +65,28 @@ def xacro_arguments(args: argparse.Namespace) -> dict[str, str] | None:
     """The --xacro-arg values of a parsed command line (the last of a name repeated), None without any."""
     pairs = getattr(args, "xacro_arg", None) or []
     return dict(pairs) or None
+
+
+def configuration_at(mech: Mechanism, pose: Any) -> Configuration:
+    """``mech.at(pose)``, or at the model's home pose when ``pose`` is None: then a refusal says so and asks for --pose.
+
+    Raises:
+        UnreachablePoseError: the pose cannot be reached (for the home pose, with the hint).
+
+    """
+    from ...errors import UnreachablePoseError
+
+    if pose is not None:
+        return mech.at(pose)
+    try:
+        return mech.at(mech.home_pose)
+    except UnreachablePoseError as exc:
+        raise UnreachablePoseError(
+            f"{exc}; that is the model's home pose (its zero configuration): give a pose inside the strokes with --pose",
+            limb=exc.limb,
+            length=exc.length,
+            stroke=exc.stroke,
+        ) from exc
 
 
 def load_model(args: argparse.Namespace) -> Mechanism:
@@ -143,6 +165,7 @@ __all__ = [
     "add_load_arguments",
     "add_model_argument",
     "add_xacro_argument",
+    "configuration_at",
     "load_model",
     "xacro_arguments",
     "add_package_dir_argument",

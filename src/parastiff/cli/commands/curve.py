@@ -7,7 +7,7 @@ from pathlib import Path
 
 from ...errors import InvalidInputError
 from ..parsing import parse_gravity, parse_payload, parse_pose, parse_vector
-from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, load_model, print_json
+from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, configuration_at, load_model, print_json
 
 MAX_SAMPLES = 100_000
 
@@ -57,7 +57,7 @@ def run(args: argparse.Namespace) -> int:
     mech = load_model(args)
     base = Path(args.out) if args.out else Path(f"{mech.name}_curve")
     _check_output_base(base)
-    cfg = mech.at(mech.home_pose if pose is None else pose)
+    cfg = configuration_at(mech, pose)
     curve = cfg.load_deflection_curve(wrench, np.linspace(start, stop, count), gravity=gravity, payload=payload)
     w = ", ".join(f"{x:.4g}" for x in wrench)
     title = f"{mech.name}: load-deflection under lambda W, W = [{w}] (N, N m)" + ("" if gravity is None else ", with gravity")

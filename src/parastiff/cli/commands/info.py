@@ -61,6 +61,12 @@ def run(args: argparse.Namespace) -> int:
             f"(most: {worst['name']}, {worst['axis_miss']:.3g} m, within the tolerance {worst['axis_tolerance']:.3g} m): "
             "analysed as ideal joints"
         )
+    if info["home_outside_strokes"]:
+        names = info["home_outside_strokes"]
+        print(
+            f"home pose: outside the strokes of {', '.join(names[:4])}{f' and {len(names) - 4} more' if len(names) > 4 else ''} "
+            "(their slides' limits exclude the zero configuration): analyse at a --pose inside them"
+        )
     if info["singular_design"]:
         print(
             f"design: singular everywhere: the limbs' wrench systems together have rank {info['design_rank']} < 6 "

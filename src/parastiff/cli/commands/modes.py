@@ -6,7 +6,7 @@ import argparse
 from typing import TYPE_CHECKING
 
 from ..parsing import parse_gravity, parse_payload, parse_pose
-from .common import add_gravity_payload_arguments, add_model_argument, add_pose_argument, load_model, print_json
+from .common import add_gravity_payload_arguments, add_model_argument, add_pose_argument, configuration_at, load_model, print_json
 
 if TYPE_CHECKING:
     from ... import Configuration
@@ -39,7 +39,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the subcommand."""
     pose = None if args.pose is None else parse_pose(args.pose)
     mech = load_model(args)
-    cfg = mech.at(mech.home_pose if pose is None else pose)
+    cfg = configuration_at(mech, pose)
     modes = modes_of(cfg, args)
     if args.json:
         payload = {"model": mech.name, "pose": cfg.pose.as_vector().tolist(), **modes.as_dict()}

@@ -8,7 +8,7 @@ from typing import Any
 from ...errors import InvalidInputError
 from ...model.builtin import DEFAULT_MODEL
 from ..parsing import check_count, check_number, parse_gravity, parse_payload, parse_pose, parse_vector
-from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, load_model, print_json
+from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, configuration_at, load_model, print_json
 
 MAX_ELEMENTS_PER_LIMB = 1000
 """Most beam elements along a limb (--elements-per-limb); the FE agreement converges long before."""
@@ -109,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
         wrench = parse_vector(args.wrench, 6, "--wrench")
         pose = None if args.pose is None else parse_pose(args.pose)
         mech = load_model(args)
-        cfg = mech.at(mech.home_pose if pose is None else pose)
+        cfg = configuration_at(mech, pose)
         checks = [compare(cfg, wrench, options, label="pose")]
         model_name = mech.name
     effects = effect_sizes() if args.effects else None
@@ -162,7 +162,7 @@ def _run_nonlinear(args: argparse.Namespace) -> int:
     wrench = parse_vector(args.wrench, 6, "--wrench")
     pose = None if args.pose is None else parse_pose(args.pose)
     mech = load_model(args)
-    cfg = mech.at(mech.home_pose if pose is None else pose)
+    cfg = configuration_at(mech, pose)
     result = compare_nonlinear(cfg, wrench, args.steps)
     if args.json:
         payload: dict[str, Any] = result.as_dict()
@@ -195,7 +195,7 @@ def _run_gravity(args: argparse.Namespace) -> int:
     opensees()
     pose = None if args.pose is None else parse_pose(args.pose)
     mech = load_model(args)
-    cfg = mech.at(mech.home_pose if pose is None else pose)
+    cfg = configuration_at(mech, pose)
     result = compare_gravity(cfg, gravity, payload)
     if args.json:
         payload_json: dict[str, Any] = result.as_dict()
@@ -234,7 +234,7 @@ def _run_modes(args: argparse.Namespace) -> int:
     opensees()
     pose = None if args.pose is None else parse_pose(args.pose)
     mech = load_model(args)
-    cfg = mech.at(mech.home_pose if pose is None else pose)
+    cfg = configuration_at(mech, pose)
     result = compare_modes(cfg, carried)
     if args.json:
         payload: dict[str, Any] = {"model": mech.name, "pose": cfg.pose.as_vector().tolist(), **result.as_dict()}
