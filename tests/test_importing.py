@@ -218,9 +218,12 @@ def test_a_design_singular_everywhere_is_reported_with_its_rank(tmp_path):
 
     text = render_template(xacro_dir() / "stewart_gough.urdf.xacro", {"platform_radius": "0.0"})  # every leg through the centre
     mech = parastiff.load_mechanism_from_string(text, name="concurrent")
-    assert mech.design_rank == 3
-    assert mech.info()["singular_design"] is True
-    with pytest.raises(parastiff.SingularConfigurationError, match=r"the design is singular everywhere: .* rank 3 < 6"):
+    assert mech.design_rank == 3 and mech.design_ranks == (3, 3)
+    info = mech.info()
+    assert info["singular_design"] is True and info["design_rank_home"] == 3
+    message = "the limbs' wrench systems together have rank 3 at home and at most rank 3 < 6 over home and 20 random poses"
+    assert info["singular_design_message"].startswith(message)
+    with pytest.raises(parastiff.SingularConfigurationError, match=rf"the design is singular everywhere: {re.escape(message)}"):
         mech.home().analyze([0, 0, -1, 0, 0, 0])
     urdf = tmp_path / "concurrent.urdf"
     urdf.write_text(text)

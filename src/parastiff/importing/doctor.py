@@ -168,9 +168,7 @@ def diagnose(
             mech = load_mechanism(path, sidecar=sidecar, package_dirs=package_dirs, xacro_args=xacro_args)
         loaded = True
         if mech.design_rank < 6:
-            findings.append(
-                Finding("problem", "design", f"the limbs' wrench systems have rank {mech.design_rank} < 6 at home and at 20 random poses")
-            )
+            findings.append(Finding("problem", "design", mech.singular_design_message))
     except ParastiffError as exc:
         message = str(exc)
         if not any(f.message in message or message in f.message for f in findings if f.severity == "problem"):
@@ -190,9 +188,7 @@ def _diagnose_foreign(path: Path, sidecar: str | Path | None, package_dirs: tupl
             mech = load_mechanism(path, sidecar=sidecar, package_dirs=package_dirs)
         findings += [Finding("note", "file", str(w.message)) for w in caught if issubclass(w.category, ModelRepairWarning)]
         if mech.design_rank < 6:
-            findings.append(
-                Finding("problem", "design", f"the limbs' wrench systems have rank {mech.design_rank} < 6 at home and at 20 random poses")
-            )
+            findings.append(Finding("problem", "design", mech.singular_design_message))
     except ParastiffError as exc:
         findings.append(Finding("problem", "load", str(exc)))
     return Diagnosis(str(path), tuple(findings), loads=not any(f.severity == "problem" for f in findings))

@@ -353,9 +353,7 @@ class Configuration:
             if exc.condition is None or mech.design_rank >= 6:
                 raise
             raise SingularConfigurationError(
-                f"{mech.name}: the design is singular everywhere: the limbs' wrench systems together have rank "
-                f"{mech.design_rank} < 6 at home and at 20 random poses, so no pose has a finite stiffness "
-                "(check the limbs' joint centres)",
+                f"{mech.name}: the design is singular everywhere: {mech.singular_design_message} (check the limbs' joint centres)",
                 condition=exc.condition,
                 limit=exc.limit,
             ) from exc

@@ -217,6 +217,15 @@ class Mechanism:
         Below 6 the design itself is singular (e.g. six legs whose lines span rank 3):
         no pose of it has a finite stiffness, whatever the pose.
         """
+        return self.design_ranks[1]
+
+    @cached_property
+    def design_ranks(self) -> tuple[int | None, int]:
+        """The rank of all the limbs' wrench systems together at home, and the largest of it and 20 random poses'.
+
+        The first is None when the limbs have no wrench system at home (a leg singular there);
+        the second is :attr:`design_rank`.
+        """
         rng = np.random.default_rng(0)
         home = self.home_pose.as_vector()
         configurations = [self.home()]
@@ -227,14 +236,26 @@ class Mechanism:
                 configurations.append(self.at(home + rng.uniform(-1.0, 1.0, 6) * DESIGN_RANK_SPREAD) if self.mobility == 6 else self.home())
             except ParastiffError:
                 continue
-        ranks = []
+        ranks: list[int | None] = []
         for cfg in configurations:
             try:
                 wrenches = np.concatenate([s.wrench_systems.transpose(1, 0, 2).reshape(6, -1) for s in cfg.limb_sets], axis=1)
             except ParastiffError:
+                ranks.append(None)
                 continue
             ranks.append(twist_rank(wrenches))
-        return max(ranks, default=0)
+        found = [r for r in ranks if r is not None]
+        return ranks[0], max(found, default=0)
+
+    @property
+    def singular_design_message(self) -> str:
+        """Why the design is singular everywhere, in one phrase (for :attr:`design_rank` < 6)."""
+        home, largest = self.design_ranks
+        at_home = f"rank {home} at home and " if home is not None else ""
+        return (
+            f"the limbs' wrench systems together have {at_home}at most rank {largest} < 6 over home and {DESIGN_RANK_POSES} "
+            "random poses, so no pose has a finite stiffness"
+        )
 
     @cached_property
     def limited_revolutes(self) -> tuple[tuple[str, str, int, float, float], ...]:
@@ -370,7 +391,9 @@ class Mechanism:
             ],
             "home_outside_strokes": list(self.home_outside_strokes),
             "design_rank": self.design_rank,
+            "design_rank_home": self.design_ranks[0],
             "singular_design": self.design_rank < 6,
+            "singular_design_message": self.singular_design_message if self.design_rank < 6 else None,
         }
 
     @cached_property

@@ -68,8 +68,5 @@ def run(args: argparse.Namespace) -> int:
             "(their slides' limits exclude the zero configuration): analyse at a --pose inside them"
         )
     if info["singular_design"]:
-        print(
-            f"design: singular everywhere: the limbs' wrench systems together have rank {info['design_rank']} < 6 "
-            "at home and at 20 random poses, so no pose has a finite stiffness"
-        )
+        print(f"design: singular everywhere: {info['singular_design_message']}")
     return 0
