@@ -10,6 +10,7 @@ in tests/test_foreign_descriptions.py.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import re
@@ -361,3 +362,32 @@ def test_check_reports_the_platform_the_sidecar_names(tmp_path, capsys):
     main(["check", str(tmp_path / "loop_hexapod.urdf")])
     named = tomllib.loads((folder / "loop_hexapod.parastiff.toml").read_text())["platform"]["link"]
     assert capsys.readouterr().out.splitlines()[0].endswith(f"platform link: {named}")
+
+
+def test_a_sidecar_in_millimetres_is_refused_naming_the_sidecar(tmp_path):
+    urdf, sidecar = sidecar_with(tmp_path, 'link2 = "J1T1"\n', 'link2 = "J1T1"\nxyz1 = [0.0, 0.0, 300.0]\n')  # 0.3 m written in millimetres
+    with pytest.raises(parastiff.ModelTopologyError) as error:
+        parastiff.load(urdf)
+    message = str(error.value)
+    assert message.startswith(
+        f'{sidecar}: [[closure]] name = "leg1_weld": xyz1 is 300 m from its link\'s origin, while the joints of {urdf}'
+    )
+    assert "is the sidecar written in millimetres?" in message
+
+
+def test_unit_mm_on_a_model_in_metres_warns_that_it_scales_the_urdf_too(tmp_path):
+    urdf, sidecar = sidecar_with(tmp_path, "axis_tolerance = 2e-6\n", 'unit = "mm"\naxis_tolerance = 2e-3\n')
+    with pytest.warns(parastiff.ModelRepairWarning, match=r'unit = "mm" in .* scales the URDF too: its joints now lie within 0.000\d+ m'):
+        with contextlib.suppress(parastiff.ParastiffError):  # the robot it describes is a thousand times too small
+            parastiff.load(urdf)
+
+
+def test_a_section_in_millimetres_is_refused_naming_the_sidecar_and_the_limb(tmp_path, capsys):
+    from parastiff.cli import main
+
+    urdf, sidecar = sidecar_with(tmp_path, "diameter = 0.01\n", "diameter = 10\n")  # 10 mm written as 10
+    line = f'{sidecar}: [[limb]] name = "leg1": its section of 78.54 m^2 (a rod 10 m across) is larger than its leg, 0.2806 m long'
+    with pytest.raises(parastiff.ModelTopologyError, match=re.escape(line)):
+        parastiff.load(urdf)
+    assert main(["check", str(urdf)]) == 1
+    assert line in capsys.readouterr().out

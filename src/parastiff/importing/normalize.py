@@ -84,6 +84,7 @@ def normalize(robot: Element, extension: ModelExtension, source: str) -> Normali
         except ModelTopologyError as exc:
             raise ModelTopologyError(f"{source}: {exc}") from exc
     model = build_pinocchio_model(tostring(robot, encoding="unicode"), source)
+    notes += _check_sidecar_scale(model, extension, source)
     start = _assembly_start(model, extension, source)
     closures, constraint_models = _closures_at(model, extension, start, source)
     gaps = _gaps(model, constraint_models, start)
@@ -147,6 +148,47 @@ def _assembly_start(model: pin.Model, extension: ModelExtension, source: str) ->
         prismatic = joint.shortname().startswith("JointModelP")
         q[joint.idx_q] = value * (factor if prismatic else 1.0)
     return q
+
+
+SIDECAR_SCALE = 20.0
+"""A sidecar point farther than this times the URDF's reach (and than 1 m) from its link is taken as a unit slip."""
+
+SMALLEST_REACH = 2e-3
+"""A model whose joints all lie within this [m] of its base after ``unit = "mm"`` is most likely in metres already."""
+
+
+def _check_sidecar_scale(model: pin.Model, extension: ModelExtension, source: str) -> list[str]:
+    """Refuse sidecar points far beyond the URDF's size (a sidecar in millimetres); warn of a URDF made tiny by ``unit``.
+
+    Raises:
+        ModelTopologyError: naming the sidecar, the entry and the key.
+
+    """
+    data = model.createData()
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    reach = max((float(np.linalg.norm(data.oMi[j].translation)) for j in range(1, model.njoints)), default=0.0)
+    notes = []
+    if extension.sidecar is not None and extension.unit != "m" and reach < SMALLEST_REACH:
+        notes.append(
+            f'unit = "{extension.unit}" in {extension.sidecar} scales the URDF too: its joints now lie within {reach:.3g} m of its base; '
+            "if the URDF is in metres already, give the sidecar's positions in metres and leave unit out"
+        )
+    if extension.sidecar is None:
+        return notes
+    limit = max(SIDECAR_SCALE * reach, 1.0)
+    entries = [
+        (c.label, key, point) for c in extension.closures for key, point in (("xyz1", c.point1), ("xyz2", c.point2)) if point is not None
+    ]
+    entries.append(("[platform]", "xyz", extension.platform.point))
+    for where, key, point in entries:
+        distance = float(np.linalg.norm(point))
+        if where.startswith("[") and distance > limit:
+            raise ModelTopologyError(
+                f"{extension.sidecar}: {where}: {key} is {distance:.4g} m from its link's origin, while the joints of {source} lie "
+                f"within {reach:.3g} m of its base: is the sidecar written in millimetres? Its positions are in the URDF's unit "
+                '(metres; unit = "mm" would read the URDF in millimetres too)'
+            )
+    return notes
 
 
 def _closures_at(model: pin.Model, extension: ModelExtension, q: np.ndarray, source: str) -> tuple[tuple[ClosureSpec, ...], object]:

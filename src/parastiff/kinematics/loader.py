@@ -10,6 +10,7 @@ import pinocchio as pin
 from ..errors import AssemblyError, InvalidInputError, LimbTypeError, ModelTopologyError
 from ..model import ModelExtension
 from ..model.spec import DEFAULT_AXIS_TOLERANCE, ClosureSpec, LimbSpec
+from ..stiffness.legs import Segment
 from ..validation import listed, quoted
 from .closure_gap import closure_angles, closure_gaps
 from .joints import JointGroup, group_joints, group_point, joint_axis, joint_kind
@@ -172,6 +173,7 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
             limb.leg.segment_lengths(limb.home_length, _name(limb.name)[1:-1])
         except InvalidInputError as exc:
             raise ModelTopologyError(f"{source}: {exc} at the home pose") from exc
+        _check_section(limb, extension, source)
     return Mechanism(
         name=name,
         source=source,
@@ -331,6 +333,24 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         actuator_stiffness=spec.actuator_stiffness,
     )
     return limb, (end_joint, end_local), rod_start
+
+
+def _check_section(limb: Limb, extension: ModelExtension, source: str) -> None:
+    """Refuse a segment whose area is larger than the square of its leg's home length (a section in millimetres, read as metres).
+
+    Raises:
+        ModelTopologyError: naming the file that gives the section, the limb and the segment.
+
+    """
+    for component in limb.leg.components:
+        if isinstance(component, Segment) and component.area > limb.home_length**2:
+            label = next((spec.label for spec in extension.limbs if spec.name == limb.name), f"limb {limb.name}")
+            across = 2.0 * np.sqrt(component.area / np.pi)
+            raise ModelTopologyError(
+                f"{extension.defined_in(label, source)}: {label}: its section of {component.area:.4g} m^2 (a rod {across:.4g} m across) "
+                f"is larger than its leg, {limb.home_length:.4g} m long: is the section in millimetres? give it with its unit "
+                '(e.g. diameter = "40 mm"; plain numbers are metres)'
+            )
 
 
 def _slide_misses(model: pin.Model, data: pin.Data, groups: list[JointGroup], end_body: pin.Frame, end_point, tip_in_tree: bool) -> float:
