@@ -14,6 +14,7 @@ import contextlib
 import json
 import math
 import re
+import shutil
 import subprocess
 import sys
 import tomllib
@@ -391,3 +392,35 @@ def test_a_section_in_millimetres_is_refused_naming_the_sidecar_and_the_limb(tmp
         parastiff.load(urdf)
     assert main(["check", str(urdf)]) == 1
     assert line in capsys.readouterr().out
+
+
+FOREIGN = [
+    "menagerie_stewart_platform/stewart_platform.xml",
+    "rotary_drone_sdf/models/rotary_stewart/model.sdf",
+    "mjcf_hanging_welds/hexapod_hanging_welds.xml",
+    "hadiyd_stewart_sdf/stewart_sdf.sdf",
+    "ingram_style_sdf/six_ram_stand.sdf",
+    "mjcf_6ups_connect/hexapod_6ups_connect.xml",
+    "mjcf_sps_unassembled/stewart_sps_unassembled.xml",
+]
+
+
+@pytest.mark.parametrize("name", FOREIGN)
+def test_check_gives_sdf_and_mjcf_files_a_report_and_a_skeleton_that_loads(tmp_path, capsys, name):
+    """Without a sidecar: the reader's notes, the loops it read, the leg chains, the platform, and a skeleton that loads as printed."""
+    from parastiff.cli import main
+
+    source = Path(__file__).parent / "data" / "third_party" / name
+    folder = tmp_path / "model"
+    shutil.copytree(source.parent, folder)
+    for sidecar in folder.glob("*.parastiff.toml"):
+        sidecar.unlink()
+    path = folder / source.name
+    assert main(["check", str(path), "--json"]) == 1
+    report = json.loads(capsys.readouterr().out)
+    assert report["platform_candidate"] and len(report["legs"]) == 6
+    assert any(f["where"] == "loops" and f["message"].startswith("read as closures: ") for f in report["findings"])
+    assert report["sidecar_skeleton"].count("[[limb]]") == 6
+    path.with_name(path.name.rsplit(".", 1)[0] + ".parastiff.toml").write_text(report["sidecar_skeleton"])
+    assert main(["check", str(path)]) == 0, capsys.readouterr().out
+    assert capsys.readouterr().out.rstrip().endswith("loads")

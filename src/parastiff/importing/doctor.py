@@ -27,7 +27,8 @@ from ..model import ModelExtension, has_extension, parse_urdf_xml, read_extensio
 from ..model.limits import require_regular_file
 from ..model.spec import DEFAULT_AXIS_TOLERANCE
 from ..model.xml_extension import EXTENSION_TAGS
-from .load import default_sidecar, description_text, foreign_reader, is_readable_file, repair_declaration
+from ..validation import listed
+from .load import ForeignDescription, default_sidecar, description_text, foreign_reader, is_readable_file, repair_declaration
 from .urdf_tree import drop_foreign_elements, read_continuous_as_revolute, repair_for_urdfdom
 
 
@@ -166,6 +167,7 @@ def diagnose(
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", ModelRepairWarning)
             mech = load_mechanism(path, sidecar=sidecar, package_dirs=package_dirs, xacro_args=xacro_args)
+        _ = mech.home().stiffness_matrix  # what keeps the home pose from a stiffness (a leg's data), said as it is
         loaded = True
         if mech.design_rank < 6:
             findings.append(Finding("problem", "design", mech.singular_design_message))
@@ -178,20 +180,97 @@ def diagnose(
 
 
 def _diagnose_foreign(path: Path, sidecar: str | Path | None, package_dirs: tuple[str, ...]) -> Diagnosis:
-    """An SDF or MJCF file: what reading it chose, and whether it loads with its sidecar."""
+    """An SDF or MJCF file: what reading it chose (notes, loops, leg chains, platform), a skeleton without a sidecar, and whether it loads."""
+    import importlib
+
     from .load import load_mechanism
 
-    findings: list[Finding] = []
+    source = str(path)
+    module = foreign_reader(path)
+    assert module is not None
+    try:
+        description: ForeignDescription = importlib.import_module(f"{__package__}.{module}").read(path, tuple(package_dirs))
+    except ParastiffError as exc:
+        return Diagnosis(source, (Finding("problem", "file", str(exc)),))
+    findings = [Finding("note", "file", note) for note in description.notes]
+    if description.closures:
+        findings.append(Finding("note", "loops", f"read as closures: {listed(c.name for c in description.closures)}"))
+    legs: tuple[LegChain, ...] = ()
+    candidate = description.platform
+    try:
+        tree = _tree_copy(description.robot)
+        drop_foreign_elements(tree, keep=())
+        legs, guessed = read_legs(build_pinocchio_model(tostring(tree, encoding="unicode"), source))
+        candidate = candidate or guessed
+    except ParastiffError:
+        pass  # the load below says what is wrong
+    if sidecar is None and is_readable_file(default_sidecar(path)):
+        sidecar = default_sidecar(path)
+    if sidecar is None:
+        findings.append(
+            Finding(
+                "problem",
+                "sidecar",
+                f"the file states its loops but not its limbs' material and section (looked for {default_sidecar(path)}); "
+                "the skeleton below is a start: set each limb's material and section",
+            )
+        )
+        return Diagnosis(source, tuple(findings), legs, candidate, False, foreign_skeleton(description, path, candidate, legs))
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", ModelRepairWarning)
             mech = load_mechanism(path, sidecar=sidecar, package_dirs=package_dirs)
-        findings += [Finding("note", "file", str(w.message)) for w in caught if issubclass(w.category, ModelRepairWarning)]
+        known = {f.message for f in findings}
+        for w in caught:
+            if issubclass(w.category, ModelRepairWarning):
+                for note in str(w.message).removeprefix(f"{path}: ").split("; "):
+                    if note not in known and not any(note in k for k in known):
+                        findings.append(Finding("note", "file", note))
+        _ = mech.home().stiffness_matrix  # what keeps the home pose from a stiffness (a leg's data), said as it is
         if mech.design_rank < 6:
             findings.append(Finding("problem", "design", mech.singular_design_message))
     except ParastiffError as exc:
         findings.append(Finding("problem", "load", str(exc)))
-    return Diagnosis(str(path), tuple(findings), loads=not any(f.severity == "problem" for f in findings))
+    return Diagnosis(source, tuple(findings), legs, candidate, not any(f.severity == "problem" for f in findings))
+
+
+def foreign_skeleton(description: ForeignDescription, path: Path, candidate: str | None = None, legs: tuple[LegChain, ...] = ()) -> str:
+    """A TOML sidecar for an SDF or MJCF file: a [[limb]] for every loop the file states, and for the leg that carries the platform.
+
+    The closures and the platform come from the file (or, when it names no platform, the
+    doctor's ``candidate``); the skeleton names them and leaves the elastic data to the user
+    (steel and a 20 mm rod as placeholders; a crank's motor stiffness when no chain has a slide).
+    """
+    lines = [
+        f"# parastiff sidecar written by `parastiff check` for {path.name}: the loops and the platform come from the file;",
+        "# set each limb's material and section",
+        "",
+    ]
+    platform = description.platform or candidate
+    if description.platform is None:
+        shown = f'"{candidate}"   # the link the legs end at: check' if candidate else '"..."   # the file names no platform body: name it'
+        lines += ["[platform]", f"link = {shown}", ""]
+    children = [(el.find("child"), el.get("type")) for el in description.robot.iter("joint")]
+    carried = platform is not None and any(
+        child is not None and child.get("link") == platform and kind != "floating" for child, kind in children
+    )
+    cranks = bool(legs) and not any("P" in leg.groups.split("-") for leg in legs)
+    ends: list[str | None] = ([None] if carried else []) + [closure.name for closure in description.closures]
+    for k, closure in enumerate(ends, start=1):
+        lines += ["[[limb]]", f'name = "leg{k}"']
+        if closure is None:
+            lines += ["carries_platform = true       # the leg the platform hangs from in the tree"]
+        else:
+            lines += [f'closure = "{closure}"']
+        if cranks:
+            lines += ['actuator_stiffness = "50 Nm/rad"   # the crank\'s motor and gearbox: set yours']
+        lines += [
+            "young = 2.1e11                # [Pa] steel: set yours",
+            "shear = 8.0e10                # [Pa] (a leg that carries a torque twists its rod)",
+            "diameter = 0.02               # [m] solid rod: set yours (or area = ...)",
+            "",
+        ]
+    return "\n".join(lines)
 
 
 def _tree_copy(robot: Element) -> Element:
