@@ -346,3 +346,41 @@ def test_an_animated_mesh_keeps_its_own_scale():
     tracks = animation_tracks(Sweep((scene, scene), (), (), 10.0))
     assert tracks["/parastiff/model/part"]["scale"][0] == pytest.approx([0.001, 0.002, 0.003], rel=1e-15)
     assert placement(mesh)[:3, :3] == pytest.approx(np.diag([0.001, 0.002, 0.003]), rel=1e-15)
+
+
+def test_the_camera_frames_a_tall_robot_and_keeps_the_default_for_a_small_one():
+    """The camera keeps its direction and moves out with the farthest joint centre (a 2 m hexapod no longer has it inside)."""
+    from parastiff.model.build import render_template
+    from parastiff.model.builtin import xacro_dir
+    from parastiff.viewer.scene import joint_points
+    from parastiff.viewer.send import CAMERA_POSITION, FRAMED_RADIUS, camera_framing
+
+    paper = parastiff.load("paper_6sps").home()
+    height, position = camera_framing(joint_points(paper), float(paper.reference_point[2]))
+    assert position == CAMERA_POSITION and height == pytest.approx(0.6 * 0.43, rel=1e-12)
+    text = render_template(
+        xacro_dir() / "stewart_gough.urdf.xacro",
+        {"height": "2.0", "base_radius": "1.0", "platform_radius": "0.7", "min_length": "1.0", "max_length": "3.0"},
+    )
+    tall = parastiff.load_mechanism_from_string(text, name="tall").home()
+    points = joint_points(tall)
+    height, position = camera_framing(points, float(tall.reference_point[2]))
+    farthest = float(np.linalg.norm(points - [0.0, 0.0, height], axis=1).max())
+    scale = np.linalg.norm(position) / np.linalg.norm(CAMERA_POSITION)
+    assert scale == pytest.approx(farthest / FRAMED_RADIUS, rel=1e-12) and scale > 3.0
+    assert np.allclose(np.array(position) / np.linalg.norm(position), np.array(CAMERA_POSITION) / np.linalg.norm(CAMERA_POSITION))
+
+
+def test_a_singular_design_is_drawn_unloaded_with_a_warning(tmp_path, capsys):
+    """view draws a design singular everywhere (every leg through the platform centre) with no load, and says why."""
+    from parastiff.cli import main
+    from parastiff.model.build import render_template
+    from parastiff.model.builtin import xacro_dir
+
+    urdf = tmp_path / "concurrent.urdf"
+    urdf.write_text(render_template(xacro_dir() / "stewart_gough.urdf.xacro", {"platform_radius": "0.0"}))
+    out = tmp_path / "concurrent.html"
+    assert main(["view", str(urdf), "--static", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "the design is singular everywhere" in err and err.rstrip().endswith("drawn without its load")
+    assert out.stat().st_size > 10_000

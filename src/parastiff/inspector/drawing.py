@@ -15,8 +15,8 @@ from typing import TYPE_CHECKING, Any
 
 from ..viewer.ellipsoids import PATH as ELLIPSOIDS
 from ..viewer.ellipsoids import ellipsoid_objects
-from ..viewer.scene import ROOT, Scene, SceneOptions, build_scene
-from ..viewer.send import send_scene, set_camera, set_visible, update_scene
+from ..viewer.scene import ROOT, Scene, SceneOptions, build_scene, joint_points
+from ..viewer.send import camera_framing, send_scene, set_camera, set_visible, update_scene
 
 if TYPE_CHECKING:
     from ..kinematics import Configuration
@@ -72,7 +72,7 @@ class SceneDrawer:
         vis = self.session.visualizer
         if scene.paths() != self._paths:
             send_scene(vis, scene)
-            set_camera(vis, centre_height=0.6 * float(cfg.reference_point[2]), position=CAMERA_POSITION)
+            set_camera(vis, *camera_framing(joint_points(cfg), float(cfg.reference_point[2]), CAMERA_POSITION))
             self._paths, self._shown = scene.paths(), {}
         else:
             update_scene(vis, scene)

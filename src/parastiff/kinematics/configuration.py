@@ -16,6 +16,7 @@ from ..readonly import freeze
 from ..screws import normalise_line_wrenches, spherical_joint_twists, split_wrench_batch, twist_rank
 from ..spatial import Pose, cross
 from ..stiffness import LimbSet, StiffnessResult, analyze_limb_sets, limb_compliances, stiffness_matrix
+from ..stiffness.assembly import unloaded_result
 from ..stiffness.reference_point import PLATFORM_REFERENCE_POINT, ReferencePoint, move_result, move_wrench
 from ..validation import finite_vector
 from .closure_gap import closure_gaps
@@ -357,6 +358,10 @@ class Configuration:
                 condition=exc.condition,
                 limit=exc.limit,
             ) from exc
+
+    def unloaded_result(self) -> StiffnessResult:
+        """K at this configuration with no load (W = D = 0), even when K is singular: for drawing the mechanism as it is."""
+        return unloaded_result(self.limb_sets, self.mechanism.characteristic_length)
 
     def analyze_loaded(
         self,

@@ -168,6 +168,17 @@ def analyze_limb_sets(
     return stiffness_result(k, w, d, tuple(_respond(s, d) for s in limb_sets), condition, characteristic_length)
 
 
+def unloaded_result(limb_sets: Sequence[LimbSet], characteristic_length: float) -> StiffnessResult:
+    """K of ``limb_sets`` with no load on it (W = D = 0, every limb force 0), whether or not K is invertible.
+
+    What a drawing of a singular pose or design shows: the mechanism and its legs, no arrows.
+    """
+    k = stiffness_matrix(limb_sets)
+    w, d = np.zeros(6), np.zeros(6)
+    condition = scaled_condition_number(k, characteristic_length)
+    return stiffness_result(k, w, d, tuple(_respond(s, d) for s in limb_sets), condition, characteristic_length)
+
+
 def stiffness_result(
     k: Matrix, w: Matrix, d: Matrix, limb_sets: tuple[LimbSetResult, ...], condition: float, characteristic_length: float
 ) -> StiffnessResult:

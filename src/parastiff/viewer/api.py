@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING, Any
 
 from ..files import write_text
 from .animation import Sweep
-from .scene import Scene, SceneOptions, build_scene
-from .send import send_scene, send_sweep, set_camera, static_page
+from .scene import Scene, SceneOptions, build_scene, joint_points
+from .send import camera_framing, send_scene, send_sweep, set_camera, static_page
 from .session import ViewerSession
 
 if TYPE_CHECKING:
@@ -79,7 +79,7 @@ def show(
     scene = build_scene(cfg, result, options, visuals, package_dirs=package_dirs)
     vis = _visualizer(viewer)
     send_scene(vis, scene)
-    set_camera(vis, centre_height=0.6 * float(cfg.reference_point[2]))
+    set_camera(vis, *camera_framing(joint_points(cfg), float(cfg.reference_point[2])))
     return scene
 
 
@@ -87,7 +87,8 @@ def show_sweep(sweep: Sweep, viewer: Any = None, play: bool = True, repetitions:
     """Draw the animation of ``sweep`` (see :func:`parastiff.viewer.build_sweep`) in a viewer as :func:`show` does."""
     vis = _visualizer(viewer)
     send_sweep(vis, sweep, play=play, repetitions=repetitions)
-    set_camera(vis, centre_height=0.6 * float(sweep.configurations[0].reference_point[2]))
+    first = sweep.configurations[0]
+    set_camera(vis, *camera_framing(joint_points(first), float(first.reference_point[2])))
 
 
 def static_html(viewer: Any, legend: str | None = None) -> str:

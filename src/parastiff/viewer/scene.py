@@ -311,6 +311,12 @@ def _weak_link(result: StiffnessResult) -> str:
     return f"{top.limb} {top.component} {100 * top.share:.3g} %".replace("  ", " ")
 
 
+def joint_points(cfg: Configuration) -> Matrix:
+    """Every limb's two joint centres and the platform reference point (n x 3, base frame [m]): what the camera frames."""
+    limbs = cfg.limbs
+    return np.array([lk.base_point for lk in limbs] + [lk.platform_point for lk in limbs] + [cfg.reference_point])
+
+
 def placement(obj: SceneObject) -> Matrix:
     """The 4x4 transform Meshcat is given for ``obj``: its own, with a mesh's scale applied per axis of the mesh frame."""
     if obj.shape.kind != "mesh":

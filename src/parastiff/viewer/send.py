@@ -28,6 +28,27 @@ from .visual_model import Shape
 # x, z, -y): in front of and above the mechanism, looking at the origin (which
 # set_camera moves to mid-height of the mechanism).
 CAMERA_POSITION = (0.55, 0.33, 0.55)
+
+FRAMED_RADIUS = 0.35
+"""The radius [m] about the orbit centre that :data:`CAMERA_POSITION` frames; a larger mechanism moves the camera out in proportion."""
+
+
+def camera_framing(
+    points: Any, reference_height: float, position: tuple[float, float, float] = CAMERA_POSITION
+) -> tuple[float, tuple[float, float, float]]:
+    """The orbit centre's height [m] and the camera position that frame every point (n x 3, base frame [m]).
+
+    The centre is at 0.6 times the platform reference point's height (``reference_height``);
+    the camera keeps its direction and moves out by the points' largest distance from the
+    centre over :data:`FRAMED_RADIUS` (never in: small mechanisms keep the default view).
+    """
+    centre_height = 0.6 * reference_height
+    centred = np.asarray(points, dtype=float) - np.array([0.0, 0.0, centre_height])
+    radius = float(np.sqrt((centred * centred).sum(axis=1)).max()) if len(centred) else 0.0
+    scale = max(1.0, radius / FRAMED_RADIUS)
+    return centre_height, (position[0] * scale, position[1] * scale, position[2] * scale)
+
+
 BACKGROUND = ((1.0, 1.0, 1.0), (0.82, 0.83, 0.86))
 """Top and bottom colours of the page's background gradient (light, so that no model colour is confused with it)."""
 

@@ -17,11 +17,12 @@ import contextlib
 import signal
 import sys
 import time
+import warnings
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
-from ...errors import InvalidInputError
+from ...errors import InvalidInputError, ParastiffWarning, SingularConfigurationError
 from ..parsing import parse_pose, parse_vector
 from .common import DEFAULT_WRENCH, add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, load_model
 
@@ -149,7 +150,11 @@ def run(args: argparse.Namespace) -> int:
         summary = f"{mech.name}: sweep of {len(poses)} poses at {args.fps:g} fps"
     else:
         cfg = mech.at(start)
-        result = cfg.analyze(wrench)
+        try:
+            result = cfg.analyze(wrench)
+        except SingularConfigurationError as exc:  # draw it anyway, so that the user can see why
+            warnings.warn(f"{exc}; drawn without its load", ParastiffWarning, stacklevel=1)
+            result = cfg.unloaded_result()
         legend = build_scene(cfg, result, options, visuals).legend()
         summary = f"{mech.name} at pose {', '.join(f'{v + 0.0:.6g}' for v in cfg.pose.as_vector())} [m, rad]"
 
