@@ -210,3 +210,35 @@ def test_sweep_animation_in_chromium(chromium, paper_mech, tmp_path):
     for key in ("tension", "compression"):
         # same scene drawn by the same renderer; 3 % allows for the legend text (longer on the sweep page)
         assert animated[key] == pytest.approx(direct[key], rel=0.03), (animated, direct)
+
+
+def limb_box(png: Path) -> tuple[int, int, int, int]:
+    """The bounding box (left, top, right, bottom) [px] of the tension and compression pixels (the loaded legs and arrows)."""
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(png).convert("RGB")).astype(int)
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    coloured = ((r - np.maximum(g, b)) > MARGIN) | ((b - np.maximum(r, g)) > MARGIN)
+    rows, cols = np.flatnonzero(coloured.any(axis=1)), np.flatnonzero(coloured.any(axis=0))
+    return int(cols[0]), int(rows[0]), int(cols[-1]), int(rows[-1])
+
+
+def test_a_tall_hexapod_is_framed_whole_in_chromium(chromium, tmp_path):
+    """A 2 m hexapod (1 m base radius): every loaded leg inside the picture, none cut by its edges."""
+    import parastiff
+    from parastiff.model.build import render_template
+    from parastiff.model.builtin import xacro_dir
+    from parastiff.viewer import write_static_html
+
+    text = render_template(
+        xacro_dir() / "stewart_gough.urdf.xacro",
+        {"height": "2.0", "base_radius": "1.0", "platform_radius": "0.7", "min_length": "1.0", "max_length": "3.0"},
+    )
+    cfg = parastiff.load_mechanism_from_string(text, name="tall").home()
+    html, png = tmp_path / "tall.html", tmp_path / "tall.png"
+    write_static_html(html, cfg, cfg.analyze(WRENCH))
+    screenshot(chromium, html.as_uri(), png, tmp_path / "profile-tall")
+    left, top, right, bottom = limb_box(png)
+    border = 10  # [px]
+    assert left > border and top > border and right < WINDOW[0] - border and bottom < WINDOW[1] - border, (left, top, right, bottom)
+    assert right - left > 0.2 * WINDOW[0]  # and not a speck: the loaded legs span 235 px of 1000 here (the old camera: cut at 3 edges)
