@@ -424,3 +424,39 @@ def test_check_gives_sdf_and_mjcf_files_a_report_and_a_skeleton_that_loads(tmp_p
     path.with_name(path.name.rsplit(".", 1)[0] + ".parastiff.toml").write_text(report["sidecar_skeleton"])
     assert main(["check", str(path)]) == 0, capsys.readouterr().out
     assert capsys.readouterr().out.rstrip().endswith("loads")
+
+
+def delta_urdf() -> str:
+    """A delta (ours) as simulation models carry it: three planar arms of parallel hinges, the platform on an x-y-z stage."""
+    links = ['<link name="world"/>', '<link name="base"/>', '<link name="px"/>', '<link name="py"/>', '<link name="platform"/>']
+    slide = '<joint name="{0}" type="prismatic"><parent link="{1}"/><child link="{2}"/><axis xyz="{3}"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>'
+    joints = [
+        '<joint name="fix" type="fixed"><parent link="world"/><child link="base"/></joint>',
+        slide.format("x", "base", "px", "1 0 0"),
+        slide.format("y", "px", "py", "0 1 0"),
+        slide.format("z", "py", "platform", "0 0 1"),
+    ]
+    hinge = '<joint name="{0}" type="revolute"><parent link="{1}"/><child link="{2}"/><origin xyz="{3}" rpy="0 0 {4}"/><axis xyz="0 1 0"/><limit lower="-3" upper="3" effort="1" velocity="1"/></joint>'
+    for i in range(1, 4):
+        angle = 2 * math.pi * (i - 1) / 3
+        links += [f'<link name="upper_{i}"/>', f'<link name="fore_{i}"/>', f'<link name="tip_{i}"/>']
+        joints += [
+            hinge.format(f"theta_{i}", "base", f"upper_{i}", f"{0.2 * math.cos(angle)} {0.2 * math.sin(angle)} 0", angle),
+            hinge.format(f"beta_{i}", f"upper_{i}", f"fore_{i}", "0.2 0 0", 0),
+            hinge.format(f"gamma_{i}", f"fore_{i}", f"tip_{i}", "0 0 0", 0),
+        ]
+    return '<?xml version="1.0"?>\n<robot name="delta">\n' + "\n".join(links + joints) + "\n</robot>\n"
+
+
+def test_a_delta_is_refused_for_what_it_is_in_one_line(tmp_path, capsys):
+    from parastiff.cli import main
+
+    path = tmp_path / "delta.urdf"
+    path.write_text(delta_urdf())
+    assert main(["check", str(path), "--json"]) == 1  # a problem of the mechanism: read, not unreadable
+    report = json.loads(capsys.readouterr().out)
+    problems = [f for f in report["findings"] if f["severity"] == "problem"]
+    assert [f["where"] for f in problems] == ["mechanism"] and report["sidecar_skeleton"] is None
+    message = problems[0]["message"]
+    assert message.startswith("not a US/UPS mechanism: the chain x, y, z has 3 prismatic joints in series (a Cartesian stage, not a leg), ")
+    assert "the chains theta_1, beta_1, gamma_1 and 2 more have parallel revolute axes (planar arms: no U or S joint)" in message

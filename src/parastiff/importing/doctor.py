@@ -144,6 +144,11 @@ def diagnose(
     if extension is not None and extension.platform.link:  # the file or sidecar names it: that is the platform
         candidate = extension.platform.link
     findings += [f for leg in legs for f in _leg_findings(leg)]
+    not_legs = mechanism_finding(legs)
+    if not_legs is not None:
+        findings.append(not_legs)
+    if extension is None and not_legs is not None:  # no sidecar can make it load: no skeleton
+        return Diagnosis(source, tuple(findings), legs, candidate)
     if extension is None:
         if sidecar is None and not has_extension(robot):
             findings.append(
@@ -365,6 +370,35 @@ def _central_end(model: pin.Model, data: pin.Data, leaves: list[int], bodies: di
         if spread > 0 and float(np.linalg.norm(point - centre)) < 0.5 * spread:
             return name
     return None
+
+
+def mechanism_finding(legs: tuple[LegChain, ...]) -> Finding | None:
+    """One problem, in one line, when the chains are not legs of a US/UPS-like manipulator, else None.
+
+    Two kinds: a chain of several prismatic joints in series (a Cartesian stage driving the
+    platform, as a delta's model may carry it), and chains whose revolute joints all have
+    parallel axes (planar arms: no U or S joint, so no leg a ball or U joint ends).
+    """
+    stages = [leg for leg in legs if leg.groups.split("-").count("P") > 1]
+    planar = [leg for leg in legs if leg.miss == float("inf")]
+    if not stages and len(planar) < 2:
+        return None
+    parts = []
+    if stages:
+        stage = stages[0]
+        parts.append(
+            f"the chain {', '.join(stage.joints[:4])} has {stage.groups.split('-').count('P')} prismatic joints in series "
+            "(a Cartesian stage, not a leg)"
+        )
+    if planar:
+        more = f" and {len(planar) - 1} more" if len(planar) > 1 else ""
+        parts.append(f"the chains {', '.join(planar[0].joints[:4])}{more} have parallel revolute axes (planar arms: no U or S joint)")
+    return Finding(
+        "problem",
+        "mechanism",
+        "not a US/UPS mechanism: " + ", and ".join(parts) + "; a leg is a serial chain of revolute and prismatic joints "
+        "with one actuated joint, ending at the platform in a ball or U joint",
+    )
 
 
 def _leg_findings(leg: LegChain) -> list[Finding]:
