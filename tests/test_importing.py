@@ -460,3 +460,13 @@ def test_a_delta_is_refused_for_what_it_is_in_one_line(tmp_path, capsys):
     message = problems[0]["message"]
     assert message.startswith("not a US/UPS mechanism: the chain x, y, z has 3 prismatic joints in series (a Cartesian stage, not a leg), ")
     assert "the chains theta_1, beta_1, gamma_1 and 2 more have parallel revolute axes (planar arms: no U or S joint)" in message
+
+
+def test_a_fusion_export_rounded_to_six_decimals_needs_no_axis_tolerance(tmp_path):
+    """mlayek21's Fusion 360 export: axes 9.6e-7 m apart on a 0.39 m robot, within the default 1e-5 of its size."""
+    urdf, _ = sidecar_with(tmp_path, "axis_tolerance = 2e-6\n", "")
+    default = parastiff.load(urdf)
+    stated = parastiff.load(Path(__file__).parent / "data" / "third_party" / "mlayek21_stewart" / "Stewart.urdf")
+    assert [limb.type for limb in default.limbs] == [limb.type for limb in stated.limbs] and not any(limb.general for limb in default.limbs)
+    assert max(limb["axis_miss"] for limb in default.info()["limbs"]) == pytest.approx(9.64e-7, rel=1e-2)
+    assert np.array_equal(default.home().stiffness_matrix, stated.home().stiffness_matrix)  # the same joints, the same numbers
