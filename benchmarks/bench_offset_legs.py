@@ -1,4 +1,4 @@
-"""Benchmark of the batched analysis with offset Cardans (not a test): poses/s beside the ideal joints' figure.
+"""Benchmark of the batched analysis with general legs (not a test): offset Cardans and cranks beside the ideal joints' figure.
 
 ``offset_cardan_hexapod`` (six 2R-P-S legs: each U joint's second axis 20 mm along the leg
 from its first) against ``hexapod_6ups`` (the same geometry with ideal U joints), in the
@@ -17,6 +17,14 @@ Results on the project's machine (AMD EPYC, AVX2, 2 cores, 2 numba threads), one
     hexapod_6ups (ideal U joints)       14.47 M poses/s (9.78..15.92)
     offset_cardan_hexapod (2R-P-S)       1.87 M poses/s (1.67..2.01)     offset / ideal 0.13
     offset_cardan_hexapod pose by pose   790 poses/s                     batch / pose 2362
+
+A later run with the 6-RSS after ArchiRob's model (tests/data/third_party/rotary_drone_sdf; its
+poses within 5 mm and 0.02 rad of home) added, the machine busier (load average 1.32 -> 1.55):
+
+    hexapod_6ups                        10.41 M poses/s (9.91..10.97)
+    offset_cardan_hexapod                1.40 M poses/s (1.27..1.57)     offset / ideal 0.13
+    6-RSS (R-S-S cranks)                 1.83 M poses/s (1.69..2.04)
+    offset_cardan_hexapod pose by pose   557 poses/s                     batch / pose 2520
 
 A first version of the offset kernel that took t1 from atan2 and acos and wrapped both
 roots with atan2(sin, cos) ran at 1.19 M poses/s in the same conditions; the cosine and
@@ -51,6 +59,26 @@ def poses_near_home(mech: parastiff.Mechanism, n: int) -> np.ndarray:
     return mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (n, 6)) * [0.02, 0.02, 0.02, 0.05, 0.05, 0.05]
 
 
+def load_rotary() -> parastiff.Mechanism:
+    """The 6-RSS after ArchiRob's Gazebo model (tests/data/third_party/rotary_drone_sdf), its sidecar's servos of 50 N m/rad."""
+    import warnings
+    from pathlib import Path
+
+    path = (
+        Path(__file__).resolve().parents[1]
+        / "tests"
+        / "data"
+        / "third_party"
+        / "rotary_drone_sdf"
+        / "models"
+        / "rotary_stewart"
+        / "model.sdf"
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", parastiff.ModelRepairWarning)
+        return parastiff.load(path)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--repeat", type=int, default=7)
@@ -71,6 +99,21 @@ def main() -> None:
             f"(median of {args.repeat}; {args.n / max(times) / 1e6:.2f}..{args.n / min(times) / 1e6:.2f})"
         )
     print(f"offset / ideal: {rates['offset_cardan_hexapod'] / rates['hexapod_6ups']:.2f}")
+    rotary = load_rotary()
+    poses = rotary.home_pose.as_vector() + np.random.default_rng(0).uniform(-1.0, 1.0, (args.n, 6)) * [
+        0.005,
+        0.005,
+        0.005,
+        0.02,
+        0.02,
+        0.02,
+    ]
+    assert (rotary.analyze_many(poses, wrench).status == 0).all()
+    times = timed(lambda: rotary.analyze_many(poses, wrench), args.repeat)
+    rate = args.n / statistics.median(times)
+    print(
+        f"{'6-RSS (R-S-S cranks)':<24} analyze_many {args.n} poses: {rate / 1e6:.2f} M poses/s ({args.n / max(times) / 1e6:.2f}..{args.n / min(times) / 1e6:.2f})"
+    )
     mech = parastiff.load("offset_cardan_hexapod")
     few = poses_near_home(mech, 200)
     times = timed(lambda: [mech.at(p).analyze(wrench) for p in few], max(1, args.repeat // 3))

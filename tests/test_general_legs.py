@@ -297,6 +297,23 @@ form against Newton's method on Pinocchio's closures (closed to 1e-12 m); measur
 over 200 poses, near-singular ones included."""
 
 
+def assert_batch_agrees(mech: parastiff.Mechanism, poses: np.ndarray, wrench: list[float], backend: str, force_relative: float) -> int:
+    """analyze_many against mech.at(pose).analyze, pose by pose: the same unreachable poses, K and forces within the tolerances; the reached count."""
+    batch = mech.analyze_many(poses, wrench, stiffness=True, forces=True, backend=backend)
+    reached = 0
+    for i, pose in enumerate(poses):
+        try:
+            single = mech.at(pose).analyze(wrench)
+        except parastiff.UnreachablePoseError:
+            assert batch.status[i] == 1, i  # UNREACHABLE: a slide or crank past its limits, no root of the closed form
+            continue
+        assert batch.status[i] == 0, i
+        reached += 1
+        assert relative(batch.stiffness_matrix[i], single.stiffness_matrix) < BATCH_RELATIVE
+        assert relative(batch.forces[i], np.array([limb.force for limb in single.limbs])) < force_relative
+    return reached
+
+
 @pytest.mark.parametrize("backend", ["numpy", "numba"])
 def test_offset_cardans_in_the_batch_agree_with_the_pose_by_pose_analysis(backend):
     if backend == "numba":
@@ -304,27 +321,17 @@ def test_offset_cardans_in_the_batch_agree_with_the_pose_by_pose_analysis(backen
     mech = load_mechanism_from_string(offset_hexapod(0.01))
     rng = np.random.default_rng(1)
     poses = mech.home_pose.as_vector() + rng.uniform(-1, 1, (120, 6)) * [0.15, 0.15, 0.15, 0.6, 0.6, 0.6]
-    wrench = [10.0, -20.0, -100.0, 1.0, 2.0, 3.0]
-    batch = mech.analyze_many(poses, wrench, stiffness=True, forces=True, backend=backend)
-    reached = 0
-    for i, pose in enumerate(poses):
-        try:
-            single = mech.at(pose).analyze(wrench)
-        except parastiff.UnreachablePoseError:
-            assert batch.status[i] == 1, i  # UNREACHABLE: a slide past its stroke, a Cardan past its limits, no root
-            continue
-        assert batch.status[i] == 0, i
-        reached += 1
-        assert relative(batch.stiffness_matrix[i], single.stiffness_matrix) < BATCH_RELATIVE
-        forces = np.array([limb.force for limb in single.limbs])
-        assert relative(batch.forces[i], forces) < BATCH_RELATIVE
+    reached = assert_batch_agrees(mech, poses, [10.0, -20.0, -100.0, 1.0, 2.0, 3.0], backend, BATCH_RELATIVE)
     assert 30 < reached < 110  # both kinds of pose were met
 
 
 def test_batch_and_loaded_analyses_refuse_other_general_legs_by_name():
     mech = load_quietly(HADIYD)
     poses = np.tile(mech.home_pose.as_vector() + [0, 0, 0.3, 0, 0, 0], (3, 1))
-    with pytest.raises(parastiff.InvalidInputError, match=r"and offset Cardans \(2R-P-S\); limb leg1 is 3R-P-3R: analyse it pose by pose"):
+    with pytest.raises(
+        parastiff.InvalidInputError,
+        match=r", offset Cardans \(2R-P-S\) and cranks \(R-S-S\); limb leg1 is 3R-P-3R: analyse it pose by pose",
+    ):
         mech.analyze_many(poses, [0, 0, -100, 0, 0, 0])
     offset = load_mechanism_from_string(offset_hexapod(0.01))
     with pytest.raises(parastiff.InvalidInputError, match=r"the loaded and nonlinear analysis needs two-force legs"):
@@ -500,3 +507,16 @@ def test_a_home_pose_outside_the_strokes_is_flagged_and_the_refusal_asks_for_a_p
     err = capsys.readouterr().err.strip().splitlines()[-1]
     assert err.endswith("that is the model's home pose (its zero configuration): give a pose inside the strokes with --pose")
     assert main(["analyze", str(HADIYD), "--pose", "0,0,2.3,0,0,0"]) == 0
+
+
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
+def test_cranks_in_the_batch_agree_with_the_pose_by_pose_analysis(backend):
+    """The 6-RSS in closed form (the crank angle, the rod's line, k through the crank) against Newton on its closures."""
+    if backend == "numba":
+        pytest.importorskip("numba")
+    mech = load_quietly(ROTARY)
+    rng = np.random.default_rng(2)
+    poses = mech.home_pose.as_vector() + rng.uniform(-1, 1, (100, 6)) * [0.06, 0.06, 0.06, 0.5, 0.5, 0.5]
+    # the forces carry K^-1: at a condition number of 1.7e5 (a crank near its dead point) 1.1e-9 was measured
+    reached = assert_batch_agrees(mech, poses, [1.0, -2.0, -10.0, 0.1, 0.2, 0.3], backend, 1e-8)
+    assert 30 < reached < 95

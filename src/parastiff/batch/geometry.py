@@ -24,6 +24,7 @@ from numpy.typing import NDArray
 
 from ..conventions import LENGTH_TOLERANCE, MAX_CONDITION, POSE_COORDINATES
 from ..errors import warn_renamed
+from .crank_legs import CrankLegs
 from .flexure import FlexureLegs
 from .joint_ranges import JointRanges
 from .kernels.rotations import rpy_matrices, rpy_rate_matrices
@@ -60,6 +61,7 @@ class BatchGeometry:
             a pose whose joints leave them is unreachable.
         offset: the offset-Cardan legs (:mod:`.offset_cardans`), None when every leg's axes meet;
             their length limits here are 0 and inf (their joints are checked on their coordinates).
+        cranks: the crank-driven legs (R-S-S, :mod:`.crank_legs`), None without any; likewise.
 
     """
 
@@ -81,6 +83,7 @@ class BatchGeometry:
     flexure: FlexureLegs | None = field(default=None)
     joint_ranges: JointRanges | None = field(default=None)
     offset: OffsetCardans | None = field(default=None)
+    cranks: CrankLegs | None = field(default=None)
 
     @classmethod
     def from_mechanism(cls, mech: Any) -> BatchGeometry:

@@ -36,12 +36,13 @@ N_OFFSET = 24
 
 
 @dataclass(frozen=True, eq=False)
-class OffsetCardans:
-    """The offset-Cardan legs of a mechanism (read-only).
+class LegConstants:
+    """The constants of a mechanism's general legs of one kind, for the batch (read-only).
 
     Attributes:
         rows: their rows among the mechanism's limbs (m).
-        table: m x :data:`N_OFFSET` constants (see the column names), SI.
+        table: m x k constants (for offset Cardans the columns named above, :data:`N_OFFSET`; for
+            cranks those of :mod:`.crank_legs`), SI.
         names: their limb names.
 
     """
@@ -49,6 +50,10 @@ class OffsetCardans:
     rows: NDArray[np.intp]
     table: Array
     names: tuple[str, ...]
+
+
+OffsetCardans = LegConstants
+"""The offset-Cardan legs' constants (columns ``O_*``)."""
 
 
 def _rotate(axes: Array, angles: Array, v: Array) -> Array:

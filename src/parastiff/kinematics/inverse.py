@@ -96,7 +96,7 @@ def close_general_legs(mech: Mechanism, q: Array, rotation: Array, position: Arr
     The path runs straight in position and along the geodesic in rotation (R_home exp(s log(R_home^T R)), s from 0 to 1).
 
     Raises:
-        ClosureFailedError: no path closes the loops.
+        UnreachablePoseError: no path closes the loops (InconsistentPoseError for a mechanism of fewer than six DOF).
 
     """
     try:
@@ -124,7 +124,10 @@ def close_general_legs(mech: Mechanism, q: Array, rotation: Array, position: Arr
             f"{mech.name} has {mech.mobility} DOF and this pose violates its legs' constraints (closure residual {failure.residual:.3g} m); "
             "give only the coordinates the mechanism can move in and let the rest be solved"
         )
-    raise failure
+    raise UnreachablePoseError(
+        f"{mech.name}: no configuration of its legs reaches this pose: the closures stay {failure.residual:.3g} m open "
+        "after Newton's method from the closed form's start and along a path from home"
+    ) from failure
 
 
 def check_general_joint_limits(mech: Mechanism, q: Array) -> None:

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..batch.crank_legs import CrankLegs
 from ..batch.flexure import flexure_legs
 from ..batch.geometry import BatchGeometry, best_conditioned_coordinates
 from ..batch.joint_ranges import JointRanges
@@ -50,9 +51,9 @@ def mechanism_record(mech: Mechanism) -> BatchGeometry:
             take (:mod:`parastiff.batch.flexure`: a U joint, a segment without I or J, a rigid screw).
 
     """
-    offset = offset_cardans(mech)
+    offset, cranks = offset_cardans(mech), crank_legs(mech)
     n = len(mech.limbs)
-    if offset is not None and any(limb.flexure for limb in mech.limbs):
+    if (offset is not None or cranks is not None) and any(limb.flexure for limb in mech.limbs):
         raise InvalidInputError(
             f"{mech.name}: the batched analyses do not take offset Cardans and legs with flexure joints in one mechanism"
         )
@@ -86,6 +87,7 @@ def mechanism_record(mech: Mechanism) -> BatchGeometry:
         flexure=flexure,
         joint_ranges=mech.joint_ranges,
         offset=offset,
+        cranks=cranks,
     )
     return replace(geometry, solved_by_default=best_conditioned_coordinates(geometry))
 
@@ -166,13 +168,13 @@ def offset_cardans(mech: Mechanism) -> OffsetCardans | None:
     home_rotation, home_position = mech.home_pose.rotation, np.asarray(mech.home_pose.position, dtype=np.float64)
     model = mech.model
     for i, limb in enumerate(mech.limbs):
-        if not limb.general:
+        if not limb.general or limb.type == "R-S-S":  # R-S-S: crank_legs
             continue
         kinds = tuple(g.kind for g in limb.groups)
         if kinds != ("2R", "P") or not limb.spherical_closure:
             raise InvalidInputError(
-                f"{mech.name}: the batched analyses take legs whose joint axes meet (US, UPS, SS, SPS) and offset Cardans "
-                f"(2R-P-S); limb {limb.name} is {limb.type}: analyse it pose by pose (mech.at(pose).analyze(wrench))"
+                f"{mech.name}: the batched analyses take legs whose joint axes meet (US, UPS, SS, SPS), offset Cardans "
+                f"(2R-P-S) and cranks (R-S-S); limb {limb.name} is {limb.type}: analyse it pose by pose (mech.at(pose).analyze(wrench))"
             )
         first, second = limb.groups[0].joints
         slide = limb.groups[1].joints[0]
@@ -195,3 +197,39 @@ def offset_cardans(mech: Mechanism) -> OffsetCardans | None:
     if not rows:
         return None
     return OffsetCardans(freeze(np.array(rows, dtype=np.intp)), read_only(table), tuple(names))
+
+
+def crank_legs(mech: Mechanism) -> CrankLegs | None:
+    """The constants of ``mech``'s crank-driven legs (R-S-S), None without any (see :mod:`parastiff.batch.crank_legs`)."""
+    rows, table, names = [], [], []
+    home_rotation, home_position = mech.home_pose.rotation, np.asarray(mech.home_pose.position, dtype=np.float64)
+    model = mech.model
+    for i, limb in enumerate(mech.limbs):
+        if limb.type != "R-S-S" or not limb.revolute_actuator or limb.actuator_stiffness is None:
+            continue
+        crank, ball = limb.groups[0].joints[0], limb.groups[1]
+        assert ball.centre is not None
+        b0 = home_rotation @ limb.platform_point_local + home_position
+        rod = float(np.linalg.norm(b0 - ball.centre))
+        iq = model.joints[crank.joint_id].idx_q
+        low, high = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
+        if not ((low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi):
+            low, high = -np.inf, np.inf
+        n, alpha, beta = stiffness_factors(limb.leg)
+        table.append(
+            [
+                *crank.direction,
+                *crank.point,
+                *(ball.centre - crank.point),
+                rod,
+                low,
+                high,
+                1.0 / limb.actuator_stiffness,
+                (alpha + beta * rod) / n,
+            ]
+        )
+        rows.append(i)
+        names.append(limb.name)
+    if not rows:
+        return None
+    return CrankLegs(freeze(np.array(rows, dtype=np.intp)), read_only(table), tuple(names))

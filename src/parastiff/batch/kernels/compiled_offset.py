@@ -1,4 +1,4 @@
-"""The numba kernel of a mechanism with offset-Cardan legs: :mod:`.compiled`'s stages, the offset legs by their closed form.
+"""The numba kernel of a mechanism with general legs: :mod:`.compiled`'s stages, offset Cardans and cranks by their closed forms.
 
 An offset leg's row of the table holds, after the :data:`~.layout.N_LEG` constants, a flag
 (1.0) and the :data:`~..offset_cardans.N_OFFSET` constants of :mod:`..offset_cardans`; its
@@ -11,6 +11,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from ..crank_legs import K_A, K_C, K_HI, K_INV_THETA, K_LO, K_ROD, K_ROD_COMPLIANCE, K_V
 from ..offset_cardans import O_A1, O_A2, O_B0, O_DHI, O_DLO, O_HI1, O_HI2, O_LO1, O_LO2, O_P1, O_P2, O_U
 from .compiled import add_limb
 from .layout import N_LEG
@@ -32,7 +33,7 @@ from .primitives import (
 )
 
 C_FLAG = N_LEG
-"""1.0 in an offset leg's row, 0.0 in the others'."""
+"""1.0 in an offset leg's row, 2.0 in a crank-driven leg's (:mod:`..crank_legs`, its constants from :data:`C_OFFSET` on), 0.0 in the others'."""
 C_OFFSET = N_LEG + 1
 """The first of an offset leg's constants."""
 
@@ -123,10 +124,63 @@ def offset_line(s, p, row, lx, ly, lz, ax, ay, az, rig, off, slope, tolerance, i
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
+def crank_line(s, p, row, lx, ly, lz, ax, ay, az, tolerance, inv_l):
+    """$' = (e; (r x e) / l), k and the reach flag of a crank-driven leg (R-S-S) at pose p; see :mod:`..crank_legs`."""
+    o = C_OFFSET
+    a0, a1, a2 = row[o + K_A], row[o + K_A + 1], row[o + K_A + 2]
+    c0, c1, c2 = row[o + K_C], row[o + K_C + 1], row[o + K_C + 2]
+    v0, v1, v2 = row[o + K_V], row[o + K_V + 1], row[o + K_V + 2]
+    rod = row[o + K_ROD]
+    rx, ry, rz, _, _, _ = lever_arm(s, p, lx, ly, lz, ax, ay, az)
+    bx, by, bz = s[(P_ + 0) * SUB + p] + rx, s[(P_ + 1) * SUB + p] + ry, s[(P_ + 2) * SUB + p] + rz
+    av = a0 * v0 + a1 * v1 + a2 * v2
+    g0, g1, g2 = av * a0, av * a1, av * a2  # v along a
+    u0, u1, u2 = v0 - g0, v1 - g1, v2 - g2  # v across a
+    w0, w1, w2 = a1 * u2 - a2 * u1, a2 * u0 - a0 * u2, a0 * u1 - a1 * u0
+    q0, q1, q2 = bx - c0 - g0, by - c1 - g1, bz - c2 - g2
+    big_a = 2.0 * (u0 * q0 + u1 * q1 + u2 * q2)
+    big_b = 2.0 * (w0 * q0 + w1 * q1 + w2 * q2)
+    big_c = (u0 * u0 + u1 * u1 + u2 * u2) + (q0 * q0 + q1 * q1 + q2 * q2) - rod * rod
+    rho = np.sqrt(big_a * big_a + big_b * big_b)
+    ratio = big_c / rho if rho > 0.0 else 2.0
+    unreachable = 1.0 if (ratio > 1.0) | (ratio < -1.0) else 0.0
+    ratio = min(max(ratio, -1.0), 1.0)
+    root = np.sqrt(1.0 - ratio * ratio)
+    sigma = 1.0 if big_b < 0.0 else -1.0
+    inv_rho = 1.0 / rho if rho > 0.0 else 0.0
+    ct = (big_a * ratio - sigma * big_b * root) * inv_rho
+    st = (big_b * ratio + sigma * big_a * root) * inv_rho
+    angle = np.arctan2(st, ct)
+    if (angle < row[o + K_LO] - tolerance) | (angle > row[o + K_HI] + tolerance):
+        unreachable = 1.0
+    e0 = bx - (c0 + g0 + u0 * ct + w0 * st)
+    e1 = by - (c1 + g1 + u1 * ct + w1 * st)
+    e2 = bz - (c2 + g2 + u2 * ct + w2 * st)
+    inv_length = 1.0 / np.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+    e0, e1, e2 = e0 * inv_length, e1 * inv_length, e2 * inv_length
+    d0, d1, d2 = bx - c0, by - c1, bz - c2
+    moment = a0 * (d1 * e2 - d2 * e1) + a1 * (d2 * e0 - d0 * e2) + a2 * (d0 * e1 - d1 * e0)
+    k = 1.0 / (moment * moment * row[o + K_INV_THETA] + row[o + K_ROD_COMPLIANCE])
+    if not (abs(e0) + abs(e1) + abs(e2) + abs(k) <= 1.7976931348623157e308):  # no rod line: no wrench, K singular
+        e0, e1, e2, k = 0.0, 0.0, 0.0, 0.0
+    l3 = (ry * e2 - rz * e1) * inv_l
+    l4 = (rz * e0 - rx * e2) * inv_l
+    l5 = (rx * e1 - ry * e0) * inv_l
+    return e0, e1, e2, l3, l4, l5, k, unreachable
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", fastmath=FAST_MATH)
 def add_leg(s, lv, legs, i, inv_l, tolerance):
     """Leg i (offset or not) for every pose of the sub-block: K' += k $' $'^T, the reach counter, and $' and k into ``lv``."""
     row = legs[i]
     lx, ly, lz, ax, ay, az, rig, off, slope, _, _ = leg_constants(legs, i)
+    if row[C_FLAG] > 1.5:  # a crank
+        for p in range(SUB):
+            l0, l1, l2, l3, l4, l5, k, outside = crank_line(s, p, row, lx, ly, lz, ax, ay, az, tolerance, inv_l)
+            s[U_ * SUB + p] += outside
+            accumulate(s, p, l0, l1, l2, l3, l4, l5, k)
+            store_line(lv, p, l0, l1, l2, l3, l4, l5, k)
+        return
     if row[C_FLAG] > 0.5:
         for p in range(SUB):
             l0, l1, l2, l3, l4, l5, k, outside = offset_line(s, p, row, lx, ly, lz, ax, ay, az, rig, off, slope, tolerance, inv_l)

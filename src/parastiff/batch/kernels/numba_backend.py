@@ -163,7 +163,7 @@ def evaluate_numba(
         poses = poses.copy()
     kernel: Any = compiled.parallel if parallel else compiled.serial
     extra: tuple[Any, ...] = kernel_joint_ranges(geometry)
-    if geometry.offset is not None:  # offset-Cardan legs: their closed form beside the others (compiled_offset)
+    if geometry.offset is not None or geometry.cranks is not None:  # general legs: their closed forms beside the others (compiled_offset)
         from . import compiled_offset as offset
 
         kernel = offset.parallel if parallel else offset.serial
@@ -197,14 +197,20 @@ def evaluate_numba(
 
 
 def offset_leg_table(geometry: Any) -> np.ndarray:
-    """The legs' table with a flag and the offset-Cardan constants after the :data:`~.layout.N_LEG` columns (see :mod:`.compiled_offset`)."""
+    """The legs' table with a flag and the offset-Cardan or crank constants after the :data:`~.layout.N_LEG` columns (see :mod:`.compiled_offset`)."""
+    from ..crank_legs import N_CRANK
     from ..offset_cardans import N_OFFSET
 
-    table = leg_table(geometry, N_LEG + 1 + N_OFFSET)
+    table = leg_table(geometry, N_LEG + 1 + max(N_OFFSET, N_CRANK))
     table[:, N_LEG:] = 0.0
-    rows = geometry.offset.rows
-    table[rows, N_LEG] = 1.0
-    table[rows, N_LEG + 1 :] = geometry.offset.table
+    if geometry.offset is not None:
+        rows = geometry.offset.rows
+        table[rows, N_LEG] = 1.0
+        table[rows, N_LEG + 1 : N_LEG + 1 + N_OFFSET] = geometry.offset.table
+    if geometry.cranks is not None:
+        rows = geometry.cranks.rows
+        table[rows, N_LEG] = 2.0
+        table[rows, N_LEG + 1 : N_LEG + 1 + N_CRANK] = geometry.cranks.table
     return table
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from ..crank_legs import crank_lines
 from ..flexure import bending_torsion_stiffness
 from ..geometry import BatchGeometry
 from ..offset_cardans import offset_lines
@@ -71,8 +72,22 @@ def evaluate_numpy(
         lines[:, rows] = np.where(finite[..., None], offset, 0.0)  # a leg singularity leaves K singular
         lengths[:, rows] = offset_lengths
         offset_reached = np.asarray((reached | ~finite).all(axis=1) & np.isfinite(offset_lengths).all(axis=1))
+    crank_k = None
+    if geometry.cranks is not None:  # cranks: their closed form, unit rod lines and k through the crank (:mod:`..crank_legs`)
+        rows = geometry.cranks.rows
+        rotated = legs[:, rows] + geometry.base_points[rows] - poses[:, None, :3]
+        with np.errstate(all="ignore"):  # an unreachable pose's NaN is masked below
+            crank, crank_k, rod_lengths, reached = crank_lines(
+                geometry.cranks, legs[:, rows] + geometry.base_points[rows], rotated, geometry.length_tolerance
+            )
+        drawn: NDArray[np.bool_] = np.asarray(np.isfinite(crank).all(axis=2))
+        lines[:, rows] = np.where(drawn[..., None], crank, 0.0)
+        lengths[:, rows] = rod_lengths
+        offset_reached &= np.asarray(reached.all(axis=1))
     scale = np.array([1.0, 1.0, 1.0, *([1.0 / geometry.characteristic_length] * 3)])
     k_limb = geometry.stiffnesses(lengths)
+    if crank_k is not None and geometry.cranks is not None:
+        k_limb[:, geometry.cranks.rows] = np.where(np.isfinite(crank_k), crank_k, 0.0)
     scaled_lines = lines * scale
     k_scaled = np.einsum("nl,nla,nlb->nab", k_limb, scaled_lines, scaled_lines)
     if geometry.flexure is not None:  # legs that carry moments: their bending and torsion stiffness
