@@ -337,7 +337,8 @@ def test_batch_and_loaded_analyses_refuse_other_general_legs_by_name():
     with pytest.raises(parastiff.InvalidInputError, match=r"the loaded and nonlinear analysis needs two-force legs"):
         offset.home().analyze_loaded([0, 0, -100, 0, 0, 0])
     with pytest.raises(
-        parastiff.InvalidInputError, match=r"the loaded batch needs two-force legs; limbs leg1, leg2, leg3 and 3 more are offset Cardans"
+        parastiff.InvalidInputError,
+        match=r"the loaded batch needs two-force legs; limbs leg1, leg2, leg3 and 3 more are general legs \(offset Cardans or cranks",
     ):
         offset.analyze_many_loaded(np.tile(offset.home_pose.as_vector(), (2, 1)), stiffness=False)
 
@@ -437,6 +438,14 @@ def test_rotary_stewart_rss_legs_give_the_oracle_k_at_five_poses():
         cfg = mech.at(home + np.asarray(step))
         assert cfg.closure_residual() < 1e-10
         assert relative(cfg.stiffness_matrix, oracle_crank_k(mech, cfg, 2.1e11, 0.008, 50.0)) < K_RELATIVE
+
+
+def test_the_loaded_batch_refuses_cranks_by_name():
+    mech = load_quietly(ROTARY)
+    with pytest.raises(
+        parastiff.InvalidInputError, match=r"the loaded batch needs two-force legs; limbs leg1, leg2, leg3 and 3 more are general legs"
+    ):
+        mech.analyze_many_loaded(np.tile(mech.home_pose.as_vector(), (2, 1)), stiffness=False)
 
 
 def test_the_crank_wrench_is_the_gradient_of_the_crank_angle():

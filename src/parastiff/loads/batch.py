@@ -41,11 +41,15 @@ def loaded_geometry(mech: Mechanism, gravity: ArrayLike | None = None, payload: 
 
     """
     geometry = mech.batch_geometry
-    if geometry.offset is not None:
+    general = [
+        *(geometry.offset.names if geometry.offset is not None else ()),
+        *(geometry.cranks.names if geometry.cranks is not None else ()),
+    ]
+    if general:
         raise InvalidInputError(
-            f"{mech.name}: the loaded batch needs two-force legs; limbs {', '.join(geometry.offset.names[:3])}"
-            f"{f' and {len(geometry.offset.names) - 3} more' if len(geometry.offset.names) > 3 else ''} are offset Cardans "
-            "(analyze_many takes them; the loads only pose by pose with ideal joints)"
+            f"{mech.name}: the loaded batch needs two-force legs; limbs {', '.join(general[:3])}"
+            f"{f' and {len(general) - 3} more' if len(general) > 3 else ''} are general legs (offset Cardans or cranks: "
+            "analyze_many takes them; the loads take ideal joints)"
         )
     model = loaded_model(mech.model, mech.platform_frame_id, payload)
     data = model.createData()
