@@ -384,3 +384,22 @@ def test_a_singular_design_is_drawn_unloaded_with_a_warning(tmp_path, capsys):
     err = capsys.readouterr().err
     assert "the design is singular everywhere" in err and err.rstrip().endswith("drawn without its load")
     assert out.stat().st_size > 10_000
+
+
+def test_a_general_legs_arrow_is_the_force_it_transmits():
+    """Offset Cardans: each arrow is the leg's transmitted force (along the line meeting its axes, not A B); they add up to the load."""
+    from parastiff.viewer.scene import build_scene
+
+    mech = parastiff.load("offset_cardan_hexapod")
+    cfg = mech.at(mech.home_pose.as_vector() + [0.01, -0.02, 0.01, 0.05, 0.02, -0.03])
+    result = cfg.analyze(WRENCH)
+    scene = build_scene(cfg, result)
+    total = np.zeros(3)
+    for i, limb in enumerate(result.limbs):
+        vector = scene.limb_arrows[limb.name].vector
+        force = cfg.limbs[i].actuation_wrenches[:3, 0] * limb.force  # a unit slide force's wrench, times the slide's force
+        np.testing.assert_allclose(vector, force * scene.force_scale, rtol=1e-12, atol=1e-15)
+        axis = (limb.platform_point - limb.base_point) / limb.length
+        assert np.linalg.norm(np.cross(vector / np.linalg.norm(vector), axis)) > 1e-4  # not along A B (8e-4 rad off with 20 mm offsets)
+        total += vector
+    np.testing.assert_allclose(total, np.array(WRENCH[:3]) * scene.force_scale, atol=1e-9 * scene.force_scale)

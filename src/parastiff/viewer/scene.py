@@ -263,10 +263,15 @@ def build_scene(
 
     force_style, moment_style = arrow_styles(cfg)
     limb_arrows: dict[str, Arrow] = {}
+    general = {limb.name: i for i, limb in enumerate(cfg.mechanism.limbs) if limb.general}
     for limb in result.limbs:
         a, b = np.asarray(limb.base_point), np.asarray(limb.platform_point)
-        axis = (b - a) / np.linalg.norm(b - a)
-        vector = limb.force * force_scale * axis  # the platform's force on the limb at B, f s
+        if limb.name in general:  # the force the leg transmits, J_i f_i: along the line that meets its axes, not A B
+            transmitted = cfg.limbs[general[limb.name]].wrench_system @ np.asarray(limb.wrench_magnitudes)
+            vector = force_scale * transmitted[:3]  # sum_i J_i f_i = W, so these arrows still add up to the load
+        else:
+            axis = (b - a) / np.linalg.norm(b - a)
+            vector = limb.force * force_scale * axis  # the platform's force on the limb at B, f s
         # Tension: tail at B, pointing away from the limb; compression: tip at B, pointing into it.
         start = b if limb.force >= 0 else b - vector
         arrow = Arrow(start.copy(), vector, force_style)
