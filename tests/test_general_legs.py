@@ -529,3 +529,16 @@ def test_cranks_in_the_batch_agree_with_the_pose_by_pose_analysis(backend):
     # the forces carry K^-1: at a condition number of 1.7e5 (a crank near its dead point) 1.1e-9 was measured
     reached = assert_batch_agrees(mech, poses, [1.0, -2.0, -10.0, 0.1, 0.2, 0.3], backend, 1e-8)
     assert 30 < reached < 95
+
+
+@pytest.mark.parametrize("name", ["offset_cardan_hexapod", str(ROTARY)])
+def test_the_inspector_takes_offset_cardans_and_cranks(name):
+    """Its slider ranges come from the batch (the general legs' closed forms); their lengths have no limit of their own."""
+    from parastiff.inspector.service import Inspector
+
+    mech = load_quietly(Path(name)) if name.endswith(".sdf") else parastiff.load(name)
+    ranges = Inspector(mech, name).describe()["ranges"]
+    home = mech.home_pose.as_vector()
+    for k, coordinate in enumerate(("x", "y", "z", "roll", "pitch", "yaw")):
+        low, high = ranges[coordinate]
+        assert np.isfinite([low, high]).all() and low < home[k] < high, (coordinate, low, high)

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from ..batch import analyze_many
 from ..batch.geometry import BatchGeometry
+from ..batch.kernels.rotations import rpy_matrices
 from ..batch.kernels.status import OK
 from ..conventions import POSE_COORDINATES, POSE_UNITS
 
@@ -31,10 +32,20 @@ ANGLE_SPAN = 0.5 * np.pi
 
 
 def search_span(geometry: BatchGeometry, coordinate: str) -> float:
-    """Half-width of the search [m or rad]: the longest limb length allowed for positions, :data:`ANGLE_SPAN` for angles."""
+    """Half-width of the search [m or rad]: the longest limb length allowed for positions, :data:`ANGLE_SPAN` for angles.
+
+    A general leg's length has no limit of its own (its joints' limits bind instead): for it
+    twice its length at home stands in.
+    """
     if POSE_UNITS[coordinate] == "rad":
         return float(ANGLE_SPAN)
-    return float(np.max(geometry.max_length))
+    limits = np.asarray(geometry.max_length, dtype=float)
+    if np.isfinite(limits).all():
+        return float(np.max(limits))
+    home = np.asarray(geometry.home_pose, dtype=float)
+    legs = home[:3] + geometry.platform_points @ rpy_matrices(home[None, 3:])[0].T - geometry.base_points
+    lengths = np.sqrt((legs * legs).sum(axis=1))
+    return float(np.max(np.where(np.isfinite(limits), limits, 2.0 * lengths)))
 
 
 def coordinate_ranges(
