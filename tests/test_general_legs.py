@@ -125,13 +125,18 @@ def rod_compliance(
     return c
 
 
-def oracle_k(mech: parastiff.Mechanism, cfg: parastiff.Configuration, young: float, shear: float | None, d: float) -> np.ndarray:
-    """K of a mechanism of general prismatic legs at ``cfg`` (see the module's docstring)."""
+def closed_state(mech: parastiff.Mechanism, cfg: parastiff.Configuration) -> tuple[pin.Model, np.ndarray, pin.Data, np.ndarray, np.ndarray]:
+    """The model, q, frames placed at q, the reference point P and every joint's twist about P (the oracles' start)."""
     model, q = mech.model, np.asarray(cfg.q)
     data = model.createData()
     pin.framesForwardKinematics(model, data, q)
     reference = cfg.reference_point
-    twists = twists_about(model, q, reference)
+    return model, q, data, reference, twists_about(model, q, reference)
+
+
+def oracle_k(mech: parastiff.Mechanism, cfg: parastiff.Configuration, young: float, shear: float | None, d: float) -> np.ndarray:
+    """K of a mechanism of general prismatic legs at ``cfg`` (see the module's docstring)."""
+    model, q, data, reference, twists = closed_state(mech, cfg)
     k = np.zeros((6, 6))
     for limb in mech.limbs:
         names = [model.names[j] for j in limb.joint_ids]
@@ -398,11 +403,7 @@ ROTARY = THIRD / "rotary_drone_sdf" / "models" / "rotary_stewart" / "model.sdf"
 def oracle_crank_k(mech: parastiff.Mechanism, cfg: parastiff.Configuration, young: float, d: float, servo: float) -> np.ndarray:
     """K of R-S-S legs: each rod's line wrench through its two ball centres, scaled to a unit crank torque,
     with the compliance of the servo and of the rod carried through the crank: 1/k_theta + (L / E A) |w_F|^2."""
-    model, q = mech.model, np.asarray(cfg.q)
-    data = model.createData()
-    pin.framesForwardKinematics(model, data, q)
-    reference = cfg.reference_point
-    twists = twists_about(model, q, reference)
+    model, q, data, reference, twists = closed_state(mech, cfg)
     k = np.zeros((6, 6))
     for limb in mech.limbs:
         names = [model.names[j] for j in limb.joint_ids]

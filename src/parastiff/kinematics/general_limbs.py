@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 
 from ..errors import InvalidInputError, ModelTopologyError
 from ..stiffness import LimbSet, limb_compliances
+from ..stiffness.legs import series_compliance
 
 if TYPE_CHECKING:
     from .limb_batch import LimbBatch
@@ -70,9 +71,7 @@ def general_limb_set(
     axis = platform_points - base_points
     lengths = np.sqrt((axis * axis).sum(axis=1))
     if constraint_count == 0:
-        compliance = np.array(
-            [[[sum(limb.leg.axial_compliances(float(length), limb.name))]] for limb, length in zip(batch.limbs, lengths, strict=True)]
-        )
+        compliance = np.array([[[series_compliance(limb.leg, float(length))]] for limb, length in zip(batch.limbs, lengths, strict=True)])
         return LimbSet(
             batch.indices,
             names,
@@ -119,7 +118,7 @@ def _crank_limb_set(
     per_force = (force * force).sum(axis=1)  # |w_F|^2 [1/m^2]
     compliance = np.array(
         [
-            [[1.0 / float(limb.actuator_stiffness) + sum(limb.leg.axial_compliances(float(length), limb.name)) * float(f2)]]  # type: ignore[arg-type]
+            [[1.0 / float(limb.actuator_stiffness) + series_compliance(limb.leg, float(length)) * float(f2)]]  # type: ignore[arg-type]
             for limb, length, f2 in zip(batch.limbs, lengths, per_force, strict=True)
         ]
     )

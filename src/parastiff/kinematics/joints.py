@@ -61,6 +61,11 @@ class JointGroup:
         return tuple(j.joint_id for j in self.joints)
 
 
+def revolute_limits_bind(lower: float, upper: float) -> bool:
+    """Whether a revolute joint's limits [rad] restrict it: one of them inside (-pi, pi), and less than a whole turn apart."""
+    return (lower > -np.pi or upper < np.pi) and upper - lower < 2.0 * np.pi
+
+
 def joint_kind(model: pin.Model, joint_id: int) -> str | None:
     """Return "R", "P" or None for a joint that is neither a 1-DOF revolute nor prismatic joint."""
     short = model.joints[joint_id].shortname()

@@ -27,6 +27,7 @@ from .closed_form import ClosedFormStart, FloatingPlatform
 from .configuration import Configuration
 from .forward import solve_forward
 from .inverse import solve_at_pose
+from .joints import revolute_limits_bind
 from .limb import Limb
 from .limb_batch import LimbBatch, RevoluteSpheres, batch_limbs, revolute_spheres, two_force_limbs
 from .record import joint_ranges, limb_columns, mechanism_record
@@ -280,8 +281,7 @@ class Mechanism:
                         continue
                     index = self.model.joints[joint.joint_id].idx_q
                     low, high = float(self.model.lowerPositionLimit[index]), float(self.model.upperPositionLimit[index])
-                    binds = (low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi  # a range of a whole turn does not bind
-                    if binds and int(index) not in covered:
+                    if revolute_limits_bind(low, high) and int(index) not in covered:  # a range of a whole turn does not bind
                         out.append((limb.name, joint.name, int(index), low, high))
         return tuple(out)
 
@@ -299,7 +299,7 @@ class Mechanism:
                 for joint in group.joints:
                     index = int(self.model.joints[joint.joint_id].idx_q)
                     low, high = float(self.model.lowerPositionLimit[index]), float(self.model.upperPositionLimit[index])
-                    if joint.kind == "R" and not ((low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi):
+                    if joint.kind == "R" and not revolute_limits_bind(low, high):
                         continue
                     out.append((limb.name, joint.name, index, joint.kind, low, high))
         return tuple(out)

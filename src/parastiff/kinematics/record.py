@@ -24,7 +24,8 @@ from ..batch.joint_ranges import JointRanges
 from ..batch.offset_cardans import OffsetCardans
 from ..errors import InvalidInputError
 from ..readonly import freeze, read_only
-from ..stiffness.legs import stiffness_factors
+from ..stiffness.legs import series_compliance, stiffness_factors
+from .joints import revolute_limits_bind
 
 if TYPE_CHECKING:
     from .limb import Limb
@@ -55,7 +56,7 @@ def mechanism_record(mech: Mechanism) -> BatchGeometry:
     n = len(mech.limbs)
     if (offset is not None or cranks is not None) and any(limb.flexure for limb in mech.limbs):
         raise InvalidInputError(
-            f"{mech.name}: the batched analyses do not take offset Cardans and legs with flexure joints in one mechanism"
+            f"{mech.name}: the batched analyses do not take general legs (offset Cardans, cranks) and legs with flexure joints in one mechanism"
         )
     legs = tuple(limb.leg for limb in mech.limbs)
     flexure = flexure_legs(legs, [limb.type for limb in mech.limbs], [limb.home_length for limb in mech.limbs], mech.limb_names)
@@ -123,7 +124,7 @@ def joint_ranges(mech: Mechanism) -> JointRanges | None:
             continue  # not a Cardan cross across the leg: the single-pose path checks its limits from q
         for k, q in enumerate(pair):
             lower, upper = float(model.lowerPositionLimit[q]), float(model.upperPositionLimit[q])
-            if (lower > -np.pi or upper < np.pi) and upper - lower < 2.0 * np.pi:  # a whole turn, or more, does not bind
+            if revolute_limits_bind(lower, upper):  # a whole turn, or more, does not bind
                 low[i, k], high[i, k] = lower, upper
     ranges = JointRanges(
         limb_names=mech.limb_names,
@@ -168,7 +169,7 @@ def offset_cardans(mech: Mechanism) -> OffsetCardans | None:
     home_rotation, home_position = mech.home_pose.rotation, np.asarray(mech.home_pose.position, dtype=np.float64)
     model = mech.model
     for i, limb in enumerate(mech.limbs):
-        if not limb.general or limb.type == "R-S-S":  # R-S-S: crank_legs
+        if not limb.general or (limb.type == "R-S-S" and limb.revolute_actuator):  # a crank: crank_legs
             continue
         kinds = tuple(g.kind for g in limb.groups)
         if kinds != ("2R", "P") or not limb.spherical_closure:
@@ -188,7 +189,7 @@ def offset_cardans(mech: Mechanism) -> OffsetCardans | None:
         for joint in (first, second, slide):
             iq = model.joints[joint.joint_id].idx_q
             low, high = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
-            binds = joint.kind == "P" or ((low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi)
+            binds = joint.kind == "P" or revolute_limits_bind(low, high)
             limits += [low, high] if binds else [-np.inf, np.inf]
         b0 = home_rotation @ limb.platform_point_local + home_position
         table.append([*first.direction, *first.point, *second.direction, *second.point, *slide.direction, *b0, *limits])
@@ -205,17 +206,17 @@ def crank_legs(mech: Mechanism) -> CrankLegs | None:
     home_rotation, home_position = mech.home_pose.rotation, np.asarray(mech.home_pose.position, dtype=np.float64)
     model = mech.model
     for i, limb in enumerate(mech.limbs):
-        if limb.type != "R-S-S" or not limb.revolute_actuator or limb.actuator_stiffness is None:
+        if limb.type != "R-S-S" or not limb.revolute_actuator:
             continue
+        assert limb.actuator_stiffness is not None  # the loader requires it of a crank
         crank, ball = limb.groups[0].joints[0], limb.groups[1]
         assert ball.centre is not None
         b0 = home_rotation @ limb.platform_point_local + home_position
         rod = float(np.linalg.norm(b0 - ball.centre))
         iq = model.joints[crank.joint_id].idx_q
         low, high = float(model.lowerPositionLimit[iq]), float(model.upperPositionLimit[iq])
-        if not ((low > -np.pi or high < np.pi) and high - low < 2.0 * np.pi):
+        if not revolute_limits_bind(low, high):
             low, high = -np.inf, np.inf
-        n, alpha, beta = stiffness_factors(limb.leg)
         table.append(
             [
                 *crank.direction,
@@ -225,7 +226,7 @@ def crank_legs(mech: Mechanism) -> CrankLegs | None:
                 low,
                 high,
                 1.0 / limb.actuator_stiffness,
-                (alpha + beta * rod) / n,
+                series_compliance(limb.leg, rod),
             ]
         )
         rows.append(i)

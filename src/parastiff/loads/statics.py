@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..errors import EquilibriumError
 from ..payload import Payload, gravity_vector
 from ..readonly import read_only
-from ..stiffness.legs import stiffness_factors
+from ..stiffness.legs import series_compliance
 
 if TYPE_CHECKING:
     from ..kinematics.configuration import Configuration
@@ -196,9 +196,8 @@ def _weight_wrench(model: pin.Model, data: pin.Data, platform_frame_id: int, poi
 
 
 def axial_compliance(limb: Limb, length: float) -> float:
-    """C [m/N] of the limb's leg at ``length`` [m]: its components in series, (a + b L) / n (L / (E A) for a rod, paper eq. 5)."""
-    n, a, b = stiffness_factors(limb.leg)
-    return (a + b * length) / n
+    """C [m/N] of the limb's leg at ``length`` [m]: its components in series (:func:`~parastiff.stiffness.legs.series_compliance`)."""
+    return series_compliance(limb.leg, length)
 
 
 def _tension_map(mech: Mechanism, forces: dict[int, Matrix], axes: Matrix, weight: Vector) -> tuple[Matrix, Vector]:

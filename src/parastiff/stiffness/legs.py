@@ -355,6 +355,15 @@ def axial_series(legs: tuple[LegModel, ...]) -> tuple[tuple[float, ...], tuple[f
     return tuple(p[0] for p in pairs), tuple(p[1] for p in pairs)
 
 
+def series_compliance(leg: LegModel, length: float) -> float:
+    """C [m/N] of ``leg`` at the length ``length`` [m]: its components in series, (a + b L) / n of :func:`stiffness_factors`.
+
+    The form the batched kernels evaluate (L / (E A) for a uniform rod, paper eq. 5).
+    """
+    n, a, b = stiffness_factors(leg)
+    return (a + b * length) / n
+
+
 def stiffness_factors(leg: LegModel) -> tuple[float, float, float]:
     """(n, a, b) with the leg's axial stiffness k(L) = n / (a + b L) [N/m], the form the batched kernels evaluate.
 
