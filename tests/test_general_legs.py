@@ -330,7 +330,7 @@ def test_offset_cardans_in_the_batch_agree_with_the_pose_by_pose_analysis(backen
     assert 30 < reached < 110  # both kinds of pose were met
 
 
-def test_batch_and_loaded_analyses_refuse_other_general_legs_by_name():
+def test_the_batch_refuses_other_general_legs_and_the_loaded_batch_offset_cardans_by_name():
     mech = load_quietly(HADIYD)
     poses = np.tile(mech.home_pose.as_vector() + [0, 0, 0.3, 0, 0, 0], (3, 1))
     with pytest.raises(
@@ -339,8 +339,6 @@ def test_batch_and_loaded_analyses_refuse_other_general_legs_by_name():
     ):
         mech.analyze_many(poses, [0, 0, -100, 0, 0, 0])
     offset = load_mechanism_from_string(offset_hexapod(0.01))
-    with pytest.raises(parastiff.InvalidInputError, match=r"the loaded and nonlinear analysis needs two-force legs"):
-        offset.home().analyze_loaded([0, 0, -100, 0, 0, 0])
     with pytest.raises(
         parastiff.InvalidInputError,
         match=r"the loaded batch needs two-force legs; limbs leg1, leg2, leg3 and 3 more are general legs \(offset Cardans or cranks",

@@ -44,15 +44,10 @@ def _dot(a: Array, b: Array) -> Array:
     return (a * b).sum(axis=-1)
 
 
-def crank_lines(legs: CrankLegs, targets: Array, levers: Array, tolerance: float) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
-    """Unit line wrenches u (N x m x 6), their stiffness k (N x m) [N/m], the rod lengths (N x m) [m] and a reach mask (N x m).
+def crank_angles(legs: CrankLegs, targets: Array, tolerance: float) -> tuple[Array, Array, NDArray[np.bool_]]:
+    """The crank angles t [rad] (... x m) that bring rods of their own length to ``targets`` (... x m x 3 [m]), the crank balls S(t) [m] and a reach mask.
 
-    Args:
-        legs: the legs' constants.
-        targets: B = p + R b of every pose (N x m x 3) [m].
-        levers: r = B - P (N x m x 3) [m].
-        tolerance: accepted violation of the crank's limits [rad].
-
+    The mask is False where no root exists or a crank is outside its limits by more than ``tolerance`` [rad].
     """
     t = legs.table
     a, c, v = t[:, K_A : K_A + 3], t[:, K_C : K_C + 3], t[:, K_V : K_V + 3]
@@ -75,6 +70,22 @@ def crank_lines(legs: CrankLegs, targets: Array, levers: Array, tolerance: float
     angle = np.arctan2(sin_t, cos_t)
     reached &= (angle >= t[:, K_LO] - tolerance) & (angle <= t[:, K_HI] + tolerance)
     ball = c + along + v_perp * cos_t[..., None] + w * sin_t[..., None]
+    return angle, ball, reached
+
+
+def crank_lines(legs: CrankLegs, targets: Array, levers: Array, tolerance: float) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+    """Unit line wrenches u (N x m x 6), their stiffness k (N x m) [N/m], the rod lengths (N x m) [m] and a reach mask (N x m).
+
+    Args:
+        legs: the legs' constants.
+        targets: B = p + R b of every pose (N x m x 3) [m].
+        levers: r = B - P (N x m x 3) [m].
+        tolerance: accepted violation of the crank's limits [rad].
+
+    """
+    t = legs.table
+    a, c = t[:, K_A : K_A + 3], t[:, K_C : K_C + 3]
+    _, ball, reached = crank_angles(legs, targets, tolerance)
     rod_vector = targets - ball
     lengths = np.sqrt(_dot(rod_vector, rod_vector))
     e = rod_vector / lengths[..., None]

@@ -66,18 +66,11 @@ def _dot(a: Array, b: Array) -> Array:
     return (a * b).sum(axis=-1)
 
 
-def offset_lines(
-    legs: OffsetCardans, base_points: Array, targets: Array, levers: Array, tolerance: float
-) -> tuple[Array, Array, NDArray[np.bool_]]:
-    """The scaled wrenches (f; r x f) (N x m x 6), |A B| (N x m) [m] and a reachability mask (N x m) of the offset legs.
+def offset_joints(legs: OffsetCardans, targets: Array, tolerance: float) -> tuple[Array, Array, Array, NDArray[np.bool_]]:
+    """The two angles t1, t2 [rad], the slide d [m] (each ... x m) that put the legs' balls at ``targets`` (... x m x 3 [m]), and a reach mask.
 
-    Args:
-        legs: the legs' constants.
-        base_points: their A (m x 3) [m].
-        targets: B = p + R b of every pose (N x m x 3) [m].
-        levers: r = B - P (N x m x 3) [m].
-        tolerance: accepted violation of a joint limit [m or rad].
-
+    The mask is False where no root exists or a joint is outside its limits by more than
+    ``tolerance`` [m or rad].
     """
     t = legs.table
     a1, p1, a2, p2, u, b0 = (t[:, k : k + 3] for k in (O_A1, O_P1, O_A2, O_P2, O_U, O_B0))
@@ -107,13 +100,47 @@ def offset_lines(
     tol = tolerance
     inside = (t1 >= t[:, O_LO1] - tol) & (t1 <= t[:, O_HI1] + tol) & (t2 >= t[:, O_LO2] - tol) & (t2 <= t[:, O_HI2] + tol)
     inside &= (d >= t[:, O_DLO] - tol) & (d <= t[:, O_DHI] + tol)
+    return t1, t2, d, solvable & inside
+
+
+def offset_slides(legs: OffsetCardans, t1: Array, t2: Array) -> Array:
+    """The slides' directions u' = R(a1, t1) R(a2, t2) u (... x m x 3) at the angles t1, t2 [rad]."""
+    t = legs.table
+    a1, a2, u = (t[:, k : k + 3] for k in (O_A1, O_A2, O_U))
+    shape = (*np.shape(t1), 3)
+    return _rotate(np.broadcast_to(a1, shape), t1, _rotate(np.broadcast_to(a2, shape), t2, np.broadcast_to(u, shape)))
+
+
+def offset_forces(legs: OffsetCardans, base_points: Array, targets: Array, t1: Array, t2: Array) -> Array:
+    """The force f [1] (... x m x 3) a unit slide force puts through each ball, pointing from A (``base_points``, m x 3) to B."""
+    t = legs.table
+    a1, p1, a2, p2 = (t[:, k : k + 3] for k in (O_A1, O_P1, O_A2, O_P2))
+    v = targets - p1
     a1b = np.broadcast_to(a1, v.shape)
     a2_now = _rotate(a1b, t1, np.broadcast_to(a2, v.shape))
     p2_now = _rotate(a1b, t1, np.broadcast_to(p2 - p1, v.shape)) + p1
-    u_now = _rotate(a1b, t1, _rotate(np.broadcast_to(a2, v.shape), t2, np.broadcast_to(u, v.shape)))
+    u_now = offset_slides(legs, t1, t2)
     s = np.cross(np.cross(a1, v), np.cross(a2_now, targets - p2_now))
     axis = targets - base_points
     s = s * np.where(_dot(s, axis) < 0.0, -1.0, 1.0)[..., None]
-    f = s / np.abs(_dot(s, u_now))[..., None]
+    return s / np.abs(_dot(s, u_now))[..., None]
+
+
+def offset_lines(
+    legs: OffsetCardans, base_points: Array, targets: Array, levers: Array, tolerance: float
+) -> tuple[Array, Array, NDArray[np.bool_]]:
+    """The scaled wrenches (f; r x f) (N x m x 6), |A B| (N x m) [m] and a reachability mask (N x m) of the offset legs.
+
+    Args:
+        legs: the legs' constants.
+        base_points: their A (m x 3) [m].
+        targets: B = p + R b of every pose (N x m x 3) [m].
+        levers: r = B - P (N x m x 3) [m].
+        tolerance: accepted violation of a joint limit [m or rad].
+
+    """
+    t1, t2, _, reached = offset_joints(legs, targets, tolerance)
+    f = offset_forces(legs, base_points, targets, t1, t2)
+    axis = targets - base_points
     lengths = np.sqrt(_dot(axis, axis))
-    return np.concatenate([f, np.cross(levers, f)], axis=-1), lengths, solvable & inside
+    return np.concatenate([f, np.cross(levers, f)], axis=-1), lengths, reached

@@ -30,11 +30,12 @@ from .inverse import solve_at_pose
 from .joints import revolute_limits_bind
 from .limb import Limb
 from .limb_batch import LimbBatch, RevoluteSpheres, batch_limbs, revolute_spheres, two_force_limbs
-from .record import joint_ranges, limb_columns, mechanism_record
+from .record import crank_legs, joint_ranges, limb_columns, mechanism_record, offset_cardans
 from .refine import closure_residuals
 
 if TYPE_CHECKING:
     from ..batch import StiffnessBatchResult
+    from ..batch.offset_cardans import LegConstants
     from ..loads.batch_arrays import LoadedBatchResult
     from ..modes.batch import BatchInertia, FrequencyBatchResult
     from ..payload import Payload
@@ -322,6 +323,16 @@ class Mechanism:
     def batch_geometry(self) -> BatchGeometry:
         """The plain-array record every fast path reads (built once; :mod:`.record`)."""
         return mechanism_record(self)
+
+    def general_leg_constants(self, analysis: str, instead: str) -> tuple[LegConstants | None, LegConstants | None]:
+        """The closed-form constants of the offset Cardans and the cranks (:func:`.record.offset_cardans`, ``crank_legs``).
+
+        Raises:
+            InvalidInputError: another general leg; the message says that ``analysis`` takes
+                ideal legs, offset Cardans and cranks, and ``instead`` what to do.
+
+        """
+        return offset_cardans(self, analysis, instead), crank_legs(self)
 
     def analyze_many(self, poses: ArrayLike, wrench: ArrayLike, **options: Any) -> StiffnessBatchResult:
         """Batched analysis of N poses (N x 6); see :func:`parastiff.batch.analyze_many`."""

@@ -157,12 +157,14 @@ AXIS_ACROSS_SLIDE = 1e-9
 """|a2 . u| below which an offset Cardan's second axis counts as perpendicular to its slide (the batch's closed form needs it)."""
 
 
-def offset_cardans(mech: Mechanism) -> OffsetCardans | None:
+def offset_cardans(
+    mech: Mechanism, analysis: str = "the batched analyses", instead: str = "analyse it pose by pose (mech.at(pose).analyze(wrench))"
+) -> OffsetCardans | None:
     """The constants of ``mech``'s offset-Cardan legs (2R-P-S, the slide across the second axis), None without general legs.
 
     Raises:
-        InvalidInputError: a general leg of another structure (the batched analyses take
-            ideal legs and offset Cardans; the others are analysed pose by pose).
+        InvalidInputError: a general leg of another structure (``analysis`` takes ideal legs,
+            offset Cardans and cranks; ``instead`` says what to do with the others).
 
     """
     rows, table, names = [], [], []
@@ -174,16 +176,15 @@ def offset_cardans(mech: Mechanism) -> OffsetCardans | None:
         kinds = tuple(g.kind for g in limb.groups)
         if kinds != ("2R", "P") or not limb.spherical_closure:
             raise InvalidInputError(
-                f"{mech.name}: the batched analyses take legs whose joint axes meet (US, UPS, SS, SPS), offset Cardans "
-                f"(2R-P-S) and cranks (R-S-S); limb {limb.name} is {limb.type}: analyse it pose by pose (mech.at(pose).analyze(wrench))"
+                f"{mech.name}: {analysis} take legs whose joint axes meet (US, UPS, SS, SPS), offset Cardans "
+                f"(2R-P-S) and cranks (R-S-S); limb {limb.name} is {limb.type}: {instead}"
             )
         first, second = limb.groups[0].joints
         slide = limb.groups[1].joints[0]
         if abs(float(second.direction @ slide.direction)) > AXIS_ACROSS_SLIDE:
             raise InvalidInputError(
                 f"{mech.name}: limb {limb.name} (2R-P-S): its slide {slide.name} is not perpendicular to the Cardan axis "
-                f"{second.name} (cos {float(second.direction @ slide.direction):.3g}); the batch's closed form needs it: "
-                "analyse it pose by pose (mech.at(pose).analyze(wrench))"
+                f"{second.name} (cos {float(second.direction @ slide.direction):.3g}); the closed form needs it: {instead}"
             )
         limits = []
         for joint in (first, second, slide):

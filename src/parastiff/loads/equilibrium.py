@@ -1,4 +1,4 @@
-"""The exact static equilibrium of a platform on two-force legs with locked actuators (plain numpy).
+"""The exact static equilibrium of a platform on its legs with locked actuators (plain numpy).
 
 The actuators hold the leg lengths L0_i of the unloaded commanded pose; each leg is
 a linear spring along its axis, t_i = (L_i - L0_i) / C_i (C_i its axial compliance
@@ -12,6 +12,10 @@ solves
 by Newton's method with the tangent stiffness K_T of :mod:`.tangent`
 (P <- P + dp, R <- exp([dtheta]x) R). The result is the platform's finite
 displacement from the commanded pose and the leg forces there.
+
+Offset Cardans and cranks (:mod:`.general_legs`) resist by their own strain energy at their
+balls, not by a stretch of |A B|; they add their wrenches and tangents to r and K_T, and their
+forces to t (a slide's, a rod's).
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from numpy.typing import NDArray
 
 from ..errors import EquilibriumError
 from ..spatial import matrix_to_rotation_vector, rotation_vector_to_matrix
+from .general_legs import GeneralLegs
 from .tangent import elastic_stiffness, geometric_stiffness, load_stiffness
 
 Matrix = NDArray[np.float64]
@@ -45,6 +50,8 @@ class Legs:
         platform_points_local: B_i, n x 3, platform frame about P [m].
         rest_lengths: L0_i [m].
         compliances: C_i [m/N].
+        general: the offset Cardans and cranks among them (:mod:`.general_legs`), which
+            resist by their own energy instead of a stretch of |A B|; None when every leg is a two-force leg.
 
     """
 
@@ -52,6 +59,13 @@ class Legs:
     platform_points_local: Matrix
     rest_lengths: Vector
     compliances: Vector
+    general: GeneralLegs | None = None
+
+    @property
+    def two_force_rows(self) -> NDArray[np.intp]:
+        """The rows of the two-force legs."""
+        rows = np.arange(self.rest_lengths.size)
+        return rows if self.general is None else np.setdiff1d(rows, self.general.rows)
 
     def platform_points(self, rotation: Matrix, position: Vector) -> Matrix:
         """B_i in the base frame [m] for the platform at (R, P)."""
@@ -109,20 +123,37 @@ def residual_and_tangent(
     legs: Legs, rotation: Matrix, position: Vector, wrench: Vector, weight: PointLoads | None
 ) -> tuple[Vector, Matrix, Vector]:
     """(r, K_T, t) at the pose (R, P): r = sum t $ - W - W_F [N, N m]."""
-    tips = legs.platform_points(rotation, position)
-    axis = tips - legs.base_points
+    rows = legs.two_force_rows
+    tips = legs.platform_points(rotation, position)[rows]
+    base = legs.base_points[rows]
+    axis = tips - base
     lengths = np.linalg.norm(axis, axis=1)
     s = axis / lengths[:, None]
-    t = (lengths - legs.rest_lengths) / legs.compliances
+    t = np.zeros(legs.rest_lengths.size)
+    t[rows] = (lengths - legs.rest_lengths[rows]) / legs.compliances[rows]
     lines = np.hstack([s, np.cross(tips - position, s)])
-    r = lines.T @ t - wrench
-    k = elastic_stiffness(legs.base_points, tips, position, 1.0 / legs.compliances) + geometric_stiffness(
-        legs.base_points, tips, position, t
-    )
+    r = lines.T @ t[rows] - wrench
+    k = elastic_stiffness(base, tips, position, 1.0 / legs.compliances[rows]) + geometric_stiffness(base, tips, position, t[rows])
+    if legs.general is not None:
+        forces, resisted, tangent = legs.general.resistance(rotation, position)
+        t[legs.general.rows] = forces
+        r, k = r + resisted, k + tangent
     if weight is not None:
         r = r - weight.wrench(rotation)
         k = k - weight.stiffness(rotation)
     return r, k, t
+
+
+def _named(
+    name: str, legs: Legs, rotation: Matrix, position: Vector, wrench: Vector, weight: PointLoads | None
+) -> tuple[Vector, Matrix, Vector]:
+    """:func:`residual_and_tangent`, a general leg's refusal prefixed with the mechanism's name."""
+    try:
+        return residual_and_tangent(legs, rotation, position, wrench, weight)
+    except EquilibriumError as exc:
+        if legs.general is None:
+            raise
+        raise EquilibriumError(f"{name}: {exc}", residual=exc.residual) from None
 
 
 def solve_equilibrium(
@@ -154,11 +185,11 @@ def solve_equilibrium(
     size = max(float(np.abs(legs.platform_points_local).max()), float(legs.rest_lengths.max()))
     iterations = 0
     for iterations in range(MAX_ITERATIONS + 1):
-        r, k, _ = residual_and_tangent(legs, rot, pos, wrench, weight)
+        r, k, _ = _named(name, legs, rot, pos, wrench, weight)
         residual = float(np.linalg.norm(r))
         if not np.isfinite(residual):
             raise EquilibriumError(f"{name}: the path left the range of floating point (a residual of {residual})", residual=residual)
-        if residual <= RESIDUAL_TOLERANCE * scale:
+        if residual <= RESIDUAL_TOLERANCE * scale or (legs.general is not None and residual <= legs.general.rounding_floor):
             break
         if iterations == MAX_ITERATIONS:
             raise EquilibriumError(
@@ -173,7 +204,7 @@ def solve_equilibrium(
         rot = rotation_vector_to_matrix(step[3:]) @ rot
         if np.abs(step[:3]).max() <= STEP_TOLERANCE * size and np.abs(step[3:]).max() <= STEP_TOLERANCE:
             break
-    r, k, t = residual_and_tangent(legs, rot, pos, wrench, weight)
+    r, k, t = _named(name, legs, rot, pos, wrench, weight)
     if np.linalg.cond(k) > 1e14:
         raise EquilibriumError(f"{name}: the tangent stiffness is singular at the equilibrium (a limit point)", residual=residual)
     return Equilibrium(rot, pos, np.concatenate([pos - p0, matrix_to_rotation_vector(rot @ r0.T)]), t, k, iterations)

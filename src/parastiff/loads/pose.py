@@ -44,6 +44,7 @@ from ..stiffness.results import StiffnessResult
 from ..validation import finite_vector
 from .buckling_curve import BucklingCurve, buckling_curve
 from .equilibrium import Equilibrium, Legs, PointLoads, solve_equilibrium
+from .general_legs import locked_general_legs
 from .statics import StaticLoad, axial_compliance, solve_gravity_statics
 from .strength import LegLimit, leg_limit
 from .tangent import asymmetry, elastic_stiffness, geometric_stiffness, symmetric_part
@@ -215,8 +216,8 @@ def load_deflection_curve(
     """
     w = finite_vector(wrench, 6, "wrench")
     lam = np.asarray(scales, dtype=np.float64)
-    static = None if gravity is None or gravity is False else solve_gravity_statics(cfg, None if gravity is True else gravity, payload)
-    legs = two_force_legs(cfg)
+    static = _gravity_statics(cfg, gravity, payload)
+    legs = locked_legs(cfg)
     k = cfg.analyze(w).stiffness_matrix  # analyze: a singular pose is refused before the curve
     w_g = np.zeros(6) if static is None else np.asarray(static.equivalent_wrench)
     loads = None if static is None else gravity_loads(cfg, static)
@@ -251,6 +252,8 @@ def _limit_met(cfg: Configuration, legs: Legs, eq: Equilibrium, curves: list[Buc
     lengths = np.linalg.norm(legs.platform_points(eq.rotation, eq.position) - legs.base_points, axis=1)
     low, high = mech.length_limits
     for i, limb in enumerate(mech.limbs):
+        if limb.general:  # its joints' limits are checked as it follows the platform (:mod:`.general_legs`)
+            continue
         length, margin = float(lengths[i]), LENGTH_OVERSHOOT * float(legs.rest_lengths[i])
         if not np.isfinite(length) or length <= float(mech.segment_floor[i]):
             return "length", limb.name, f"leg {limb.name} would be {length:.6g} m long, no longer than its fixed segments"
@@ -269,27 +272,69 @@ def two_force_legs(cfg: Configuration, about: ReferencePoint | None = None) -> L
     """The configuration's limbs as two-force legs locked at their current lengths, levers from P (or ``about``).
 
     Raises:
-        InvalidInputError: a limb carries more than its axial force (its wrench system has several screws).
+        InvalidInputError: a limb is a general leg, or carries more than its axial force (its
+            wrench system has several screws).
 
     """
     mech = cfg.mechanism
     offset = [f"{limb.name} ({limb.type})" for limb in mech.limbs if limb.general]
     if offset:
         raise InvalidInputError(
-            f"{mech.name}: the loaded and nonlinear analysis needs two-force legs; limbs {', '.join(offset[:3])}"
+            f"{mech.name}: this analysis needs two-force legs; limbs {', '.join(offset[:3])}"
             f"{f' and {len(offset) - 3} more' if len(offset) > 3 else ''} are general legs (joint axes that miss each other)"
         )
+    return locked_legs(cfg, about)
+
+
+def locked_legs(cfg: Configuration, about: ReferencePoint | None = None) -> Legs:
+    """The configuration's legs locked at their commanded actuators, levers from P (or ``about``).
+
+    Two-force legs are held at their current lengths; offset Cardans and cranks at their
+    slides' and cranks' coordinates (:mod:`.general_legs`).
+
+    Raises:
+        InvalidInputError: a limb carries more than its axial force (its wrench system has
+            several screws), or is a general leg other than an offset Cardan or a crank.
+
+    """
+    mech = cfg.mechanism
     general = [limb.name for limb, lk in zip(mech.limbs, cfg.limbs, strict=True) if lk.wrench_system.shape[1] != 1]
     if general:
         raise InvalidInputError(
-            f"{mech.name}: the loaded and nonlinear analysis needs two-force legs; limbs {', '.join(general)} carry moments"
+            f"{mech.name}: the loaded and nonlinear analysis needs legs that transmit one force; limbs {', '.join(general)} carry moments"
         )
     rotation, position = cfg.pose.rotation, _point(cfg, about)
     base = np.array([lk.base_point for lk in cfg.limbs])
     tips = np.array([lk.platform_point for lk in cfg.limbs])
     lengths = np.linalg.norm(tips - base, axis=1)
     compliance = np.array([axial_compliance(limb, float(length)) for limb, length in zip(mech.limbs, lengths, strict=True)])
-    return Legs(base, (tips - position) @ rotation, lengths, compliance)
+    legs = None
+    if mech.has_general_legs:
+        offset, cranks = mech.general_leg_constants(
+            "the loaded and nonlinear analyses", "its linear stiffness is mech.at(pose).analyze(wrench)"
+        )
+        legs = locked_general_legs(offset, cranks, base, tips, compliance, rotation, position)
+    return Legs(base, (tips - position) @ rotation, lengths, compliance, legs)
+
+
+def _gravity_statics(cfg: Configuration, gravity: ArrayLike | bool | None, payload: Payload | None) -> StaticLoad | None:
+    """The static load under ``gravity`` (None when it is off).
+
+    Raises:
+        InvalidInputError: gravity on a mechanism with general legs (their rigid statics, the
+            split of a leg's weight between its joints, is not modelled).
+
+    """
+    if gravity is None or gravity is False:
+        return None
+    mech = cfg.mechanism
+    if mech.has_general_legs:
+        names = [limb.name for limb in mech.limbs if limb.general]
+        raise InvalidInputError(
+            f"{mech.name}: gravity on general legs ({', '.join(names[:3])}{f' and {len(names) - 3} more' if len(names) > 3 else ''}) "
+            "is not modelled: analyse the load without gravity, or add the weight to the wrench"
+        )
+    return solve_gravity_statics(cfg, None if gravity is True else gravity, payload)
 
 
 def _point(cfg: Configuration, about: ReferencePoint | None) -> Vector:
@@ -342,10 +387,8 @@ def analyze_loaded(
     external = cfg.analyze(w, about=point)
     k = external.stiffness_matrix if point is None else cfg.stiffness_matrix
     n = len(cfg.mechanism.limbs)
-    static = None
-    if gravity is not None and gravity is not False:
-        static = solve_gravity_statics(cfg, None if gravity is True else gravity, payload)
-    legs = two_force_legs(cfg)
+    static = _gravity_statics(cfg, gravity, payload)
+    legs = locked_legs(cfg)
     if static is None:
         forces_gravity, sag, loads = np.zeros(n), np.zeros(6), None
     else:
@@ -356,7 +399,7 @@ def analyze_loaded(
     forces_total = forces_external + forces_gravity
     linear = np.array(external.deflection) + sag
     equilibrium = solve_equilibrium(
-        two_force_legs(cfg, point),
+        locked_legs(cfg, point),
         cfg.pose.rotation,
         _point(cfg, point),
         w,
@@ -390,8 +433,12 @@ def commanded_tangent(cfg: Configuration, legs: Legs, tensions: Vector, loads: P
     """K_e + K_g(t) - G [SI] at the commanded pose for leg forces ``tensions`` [N] (and gravity's point loads)."""
     rotation, position = cfg.pose.rotation, np.array(cfg.reference_point)
     tips = legs.platform_points(rotation, position)
-    k = elastic_stiffness(legs.base_points, tips, position, 1.0 / legs.compliances)
-    k = k + geometric_stiffness(legs.base_points, tips, position, tensions)
+    rows = legs.two_force_rows
+    base, tips = legs.base_points[rows], tips[rows]
+    k = elastic_stiffness(base, tips, position, 1.0 / legs.compliances[rows])
+    k = k + geometric_stiffness(base, tips, position, tensions[rows])
+    if legs.general is not None:
+        k = k + legs.general.resistance(rotation, position, tensions[legs.general.rows])[2]
     return k if loads is None else k - loads.stiffness(rotation)
 
 
