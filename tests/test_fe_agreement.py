@@ -61,15 +61,12 @@ def _random_poses(mech, rng, count):
 @pytest.mark.parametrize("path", MODELS, ids=lambda p: p.stem)
 def test_random_poses_of_every_model_agree(fe, path):
     mech = parastiff.load(path)
-    if any(limb.general for limb in mech.limbs):  # offset Cardans: not modelled by the FE check
-        with pytest.raises(parastiff.InvalidInputError, match="the FE cross-check models legs whose joint axes meet"):
-            fe.compare(mech.home(), [0, 0, -100, 0, 0, 0])
-        return
     rng = np.random.default_rng(4)
     for pose in _random_poses(mech, rng, 3):
         cfg = mech.at(pose)
         wrench = rng.normal(size=6) * np.array([100, 100, 100, 10, 10, 10])
         # a truss cannot carry a flexure leg's moments (the FE model refuses it; tests/test_fe_flexure.py)
+        # the element kind is that of ideal legs; offset Cardans are built their own way (tests/test_fe_general_legs.py)
         for element in fe.ELEMENT_KINDS if not any(limb.flexure for limb in mech.limbs) else ("beam",):
             check = fe.compare(cfg, wrench, fe.FEOptions(element=element))
             assert check.max_error < AGREE, (path.stem, pose, element, check.as_dict())

@@ -154,7 +154,7 @@ def fe_modes(cfg: Configuration, payload: Payload | None = None, leg_masses: boo
     ops.wipe()
     ops.model("basic", "-ndm", 3, "-ndf", 6)
     b = _Builder(ops)
-    legs = two_force_legs(cfg)
+    legs = two_force_legs(cfg, analysis="the FE modal check")
     tips = np.array([lk.platform_point for lk in cfg.limbs])
     platform_body, limb_bodies = configuration_bodies(cfg, payload)
     stiffness = 1.0 / np.asarray(legs.compliances)

@@ -191,7 +191,7 @@ def compare_nonlinear(cfg: object, wrench: Vector, steps: int = 10) -> Nonlinear
     if not np.abs(w).max() > 0.0:
         raise InvalidInputError("the nonlinear check needs a non-zero --wrench")
     mech = cfg.mechanism  # type: ignore[attr-defined]
-    legs = two_force_legs(cfg)  # type: ignore[arg-type]
+    legs = two_force_legs(cfg, analysis="the FE nonlinear check")  # type: ignore[arg-type]
     rotation, position = cfg.pose.rotation, np.array(cfg.reference_point)  # type: ignore[attr-defined]
     path = corotational_path(legs, rotation, position, w, steps)
     scale = np.concatenate([np.ones(3), np.full(3, mech.characteristic_length)])

@@ -8,11 +8,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import FEAnalysisError, warn_renamed
+from ..errors import FEAnalysisError, InvalidInputError, warn_renamed
 from ..readonly import read_only
 from ..validation import finite_vector
 from .builder import DomainBuilder
 from .engine import opensees
+from .general_legs import STIFFNESS_FACTORS, build_general_leg, extrapolate
 from .geometry import FEGeometry
 from .limbs import build_limb, limb_axial_force
 from .options import FEOptions
@@ -64,21 +65,47 @@ class FEResult:
 def solve_geometry(geometry: FEGeometry, wrench: ArrayLike, options: FEOptions | None = None) -> FEResult:
     """Build the FE model of ``geometry``, apply ``wrench`` = (F [N]; M [N m]) at P, solve a linear static step.
 
-    The OpenSees domain is wiped before the model is built and after it is read.
+    With offset Cardans or cranks the model is solved three times, their links ever stiffer,
+    and the results taken to rigid links (:mod:`.general_legs`). The OpenSees domain is
+    wiped before the model is built and after it is read.
 
     Raises:
         OptionalDependencyError: when OpenSeesPy is not usable.
         FEAnalysisError: when OpenSees reports a failed analysis.
+        InvalidInputError: joint springs asked for with general legs.
 
     """
     options = options or FEOptions()
     w = finite_vector(wrench, 6, "wrench")
+    if not geometry.has_general_legs:
+        deflection, forces, nodes, elements = _solve_once(geometry, w, options, None)
+    else:
+        if options.joint_stiffness is not None:
+            raise InvalidInputError("joint springs of the FE options apply to legs whose joint axes meet, not to offset Cardans or cranks")
+        runs = [_solve_once(geometry, w, options, factor) for factor in STIFFNESS_FACTORS]
+        deflection, forces = extrapolate([r[0] for r in runs]), extrapolate([r[1] for r in runs])
+        nodes, elements = runs[0][2], runs[0][3]
+    return FEResult(
+        deflection=read_only(deflection),
+        limb_names=tuple(limb.name for limb in geometry.limbs),
+        forces=read_only(forces),
+        options=options,
+        nodes=nodes,
+        elements=elements,
+    )
+
+
+def _solve_once(geometry: FEGeometry, w: Vector, options: FEOptions, factor: float | None) -> tuple[Vector, Vector, int, int]:
+    """(deflection, forces, nodes, elements) of one linear static solve; general legs' links ``factor`` times stiff."""
     ops = opensees()
     builder = DomainBuilder(ops)
     try:
         reference = builder.node(geometry.reference_point)
         attach = build_platform(builder, geometry, options.platform, reference)
-        elements = [build_limb(builder, limb, node, options) for limb, node in zip(geometry.limbs, attach, strict=True)]
+        elements = [
+            build_limb(builder, limb, node, options) if limb.chain is None else build_general_leg(builder, limb, node, float(factor or 0.0))
+            for limb, node in zip(geometry.limbs, attach, strict=True)
+        ]
         ops.timeSeries("Constant", 1)
         ops.pattern("Plain", 1, 1)
         ops.load(reference, *(float(v) for v in w))
@@ -95,14 +122,7 @@ def solve_geometry(geometry: FEGeometry, wrench: ArrayLike, options: FEOptions |
         forces = np.array([limb_axial_force(builder, e) for e in elements])
         if not (np.all(np.isfinite(deflection)) and np.all(np.isfinite(forces))):
             raise FEAnalysisError(f"OpenSees returned non-finite results for the FE model ({options.describe()}): the model is singular")
-        return FEResult(
-            deflection=read_only(deflection),
-            limb_names=tuple(limb.name for limb in geometry.limbs),
-            forces=read_only(forces),
-            options=options,
-            nodes=builder.node_count,
-            elements=builder.element_count,
-        )
+        return deflection, forces, builder.node_count, builder.element_count
     finally:
         ops.wipe()
 

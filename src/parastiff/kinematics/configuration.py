@@ -22,6 +22,7 @@ from ..validation import finite_vector
 from .closure_gap import closure_gaps
 from .flexure_limbs import flexure_limb_sets
 from .general_limbs import general_limb_set, scale_on_actuator
+from .joints import JointAxis, joint_axis
 from .limb_batch import LimbBatch
 
 if TYPE_CHECKING:
@@ -165,6 +166,13 @@ class Configuration:
         twists = self._joint_twists_at_origin.copy()
         twists[:3] += cross(twists[3:].T, self.reference_point).T
         return twists
+
+    def joint_axes(self, limb: Limb) -> tuple[JointAxis, ...]:
+        """The lines of the limb's joints at ``q`` (base frame): direction and a point of each, base end first."""
+        model = self.mechanism.model
+        data = model.createData()
+        pin.forwardKinematics(model, data, self.q)
+        return tuple(joint_axis(model, data, j) for j in limb.joint_ids)
 
     def limb_jacobian(self, limb: Limb) -> Matrix:
         """Twist Jacobian (6 x n_joints) of the limb's platform joint centre B with respect to its own joints.

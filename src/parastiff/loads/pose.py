@@ -268,8 +268,10 @@ def _limit_met(cfg: Configuration, legs: Legs, eq: Equilibrium, curves: list[Buc
     return None
 
 
-def two_force_legs(cfg: Configuration, about: ReferencePoint | None = None) -> Legs:
+def two_force_legs(cfg: Configuration, about: ReferencePoint | None = None, analysis: str = "this analysis") -> Legs:
     """The configuration's limbs as two-force legs locked at their current lengths, levers from P (or ``about``).
+
+    ``analysis`` names the caller in the refusal of a general leg.
 
     Raises:
         InvalidInputError: a limb is a general leg, or carries more than its axial force (its
@@ -280,7 +282,7 @@ def two_force_legs(cfg: Configuration, about: ReferencePoint | None = None) -> L
     offset = [f"{limb.name} ({limb.type})" for limb in mech.limbs if limb.general]
     if offset:
         raise InvalidInputError(
-            f"{mech.name}: this analysis needs two-force legs; limbs {', '.join(offset[:3])}"
+            f"{mech.name}: {analysis} needs two-force legs; limbs {', '.join(offset[:3])}"
             f"{f' and {len(offset) - 3} more' if len(offset) > 3 else ''} are general legs (joint axes that miss each other)"
         )
     return locked_legs(cfg, about)
@@ -318,22 +320,9 @@ def locked_legs(cfg: Configuration, about: ReferencePoint | None = None) -> Legs
 
 
 def _gravity_statics(cfg: Configuration, gravity: ArrayLike | bool | None, payload: Payload | None) -> StaticLoad | None:
-    """The static load under ``gravity`` (None when it is off).
-
-    Raises:
-        InvalidInputError: gravity on a mechanism with general legs (their rigid statics, the
-            split of a leg's weight between its joints, is not modelled).
-
-    """
+    """The static load under ``gravity`` (None when it is off)."""
     if gravity is None or gravity is False:
         return None
-    mech = cfg.mechanism
-    if mech.has_general_legs:
-        names = [limb.name for limb in mech.limbs if limb.general]
-        raise InvalidInputError(
-            f"{mech.name}: gravity on general legs ({', '.join(names[:3])}{f' and {len(names) - 3} more' if len(names) > 3 else ''}) "
-            "is not modelled: analyse the load without gravity, or add the weight to the wrench"
-        )
     return solve_gravity_statics(cfg, None if gravity is True else gravity, payload)
 
 

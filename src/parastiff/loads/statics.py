@@ -33,7 +33,7 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import EquilibriumError
+from ..errors import EquilibriumError, InvalidInputError
 from ..payload import Payload, gravity_vector
 from ..readonly import read_only
 from ..stiffness.legs import series_compliance
@@ -109,9 +109,17 @@ def solve_gravity_statics(cfg: Configuration, gravity: ArrayLike | None = None, 
 
     Raises:
         EquilibriumError: (1) has no solution with the actuators locked.
+        InvalidInputError: the mechanism has general legs (the split of their forces into an
+            actuator's and a weight's part is not modelled).
 
     """
     mech = cfg.mechanism
+    if mech.has_general_legs:
+        names = [limb.name for limb in mech.limbs if limb.general]
+        raise InvalidInputError(
+            f"{mech.name}: gravity on general legs ({', '.join(names[:3])}{f' and {len(names) - 3} more' if len(names) > 3 else ''}) "
+            "is not modelled: analyse the load without gravity, or add the weight to the wrench"
+        )
     g_vector = gravity_vector(gravity)
     model = loaded_model(mech.model, mech.platform_frame_id, payload)
     model.gravity = pin.Motion(g_vector, np.zeros(3))
