@@ -50,8 +50,8 @@ def test_the_stiffness_change_is_of_the_order_of_the_leg_strain() -> None:
 
 
 def test_every_index_is_registered_in_one_place_and_a_bad_one_is_named() -> None:
-    assert list(MAP_INDICES) == ["vwi", "safety_factor", "stiffness_change", "f1"]
-    with pytest.raises(InvalidInputError, match="indices: vwi, safety_factor, stiffness_change, f1"):
+    assert list(MAP_INDICES)[:4] == ["vwi", "safety_factor", "stiffness_change", "f1"]  # then tests/test_design.py's
+    with pytest.raises(InvalidInputError, match="indices: vwi, safety_factor, stiffness_change, f1, min_translational_stiffness"):
         map_index("f2")
 
 

@@ -60,6 +60,7 @@ if TYPE_CHECKING:
     from .payload import Payload
     from .spatial import Pose
     from .stiffness import LimbResult, StiffnessResult
+    from .synthesis import design
 
 __version__ = "0.1.0"
 
@@ -73,6 +74,7 @@ _LAZY = {
     "Payload": ".payload",
     "LimbResult": ".stiffness",
     "StiffnessResult": ".stiffness",
+    "design": ".synthesis",
 }
 """Public names imported on first use, and the module that defines each."""
 
@@ -91,6 +93,7 @@ _SUBMODULES = frozenset(
         "screws",
         "spatial",
         "stiffness",
+        "synthesis",
         "validation",
         "viewer",
         "workspace",
@@ -282,6 +285,7 @@ __all__ = [
     "Payload",
     "__version__",
     "builtin_names",
+    "design",
     "load",
     "load_mechanism_from_string",
     "ModelRepairWarning",

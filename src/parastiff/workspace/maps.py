@@ -185,14 +185,14 @@ def index_map(
 
     ``gravity`` (None, True or a vector [m/s^2]) and ``payload`` load the loaded indices.
     """
-    from .map_indices import MapLoad
+    from .map_indices import MapLoad, worst_column
 
     chosen = _index(index)
     w = finite_vector(wrench, 6, "wrench")
     base = mech.home_pose.as_vector() if fixed is None else finite_vector(fixed, 6, "fixed pose")
     grid = plane_grid(plane, base, ranges, map_steps(steps))
     poses = grid.poses()
-    values, status = chosen.evaluate(mech, poses, MapLoad(w, gravity, payload))
+    values, status = worst_column(chosen, *chosen.evaluate(mech, poses, MapLoad(w, gravity, payload)))
     nu, nv = grid.shape
     (u_name, u), (v_name, v) = grid.axes
 

@@ -1,0 +1,59 @@
+"""``parastiff design SPEC.toml``: the template's variables that give the best worst case under the constraints."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser(
+        "design", help="design synthesis: the template's variables with the best worst case over a workspace (docs/design.md)"
+    )
+    p.add_argument("spec", help="the design spec (TOML: template, [args], [variables], [workspace], [objective], [[constraint]])")
+    p.add_argument("--json", action="store_true", help="print status, variables, objective, constraints, evaluations and initial as JSON")
+    p.add_argument("-o", "--out", default=None, metavar="DIR", help="write design.toml, the URDF, report.md and convergence.png into DIR")
+    p.add_argument("--seed", type=int, default=None, help="seed of the random starts (overrides [optimizer] seed)")
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the subcommand: exit 0 when the design is optimal, 1 when not (the reason is printed)."""
+    from ...synthesis import design, read_spec
+    from ...synthesis.outputs import write_outputs
+
+    spec = read_spec(Path(args.spec), args.seed)
+
+    def progress(count: int) -> None:
+        if not args.json and sys.stderr.isatty():
+            print(f"\rcandidates evaluated: {count}", end="", file=sys.stderr, flush=True)
+
+    result = design(spec, progress=progress)
+    if not args.json and sys.stderr.isatty():
+        print(file=sys.stderr)
+    written = write_outputs(Path(args.out), spec, result) if args.out else []
+    if args.json:
+        out = result.as_dict()
+        out["files"] = [str(p) for p in written]
+        print(json.dumps(out, indent=2, allow_nan=False))  # its own keys: "status" is the run's, not a reasons map
+    else:
+        from ...workspace.map_indices import MAP_INDICES
+
+        unit = f" {MAP_INDICES[result.objective_index].unit}"
+        print(f"status: {result.status}")
+        for name, value in result.variables.items():
+            print(f"  {name} = {value:.6g}   (initial {result.initial_variables[name]:.6g})")
+        sense = "maximised" if result.sense == "max" else "minimised"
+        print(f"worst {result.objective_index} ({sense}): {result.objective:.6g}{unit}   (initial {result.initial.objective:.6g})")
+        for b in result.evaluation.bounds:
+            sign = ">=" if b.kind == "min" else "<="
+            print(
+                f"  {b.index} {sign} {b.bound:g}: worst {b.value:.6g}{'  (active)' if abs(b.value - b.bound) <= 1e-4 * max(abs(b.bound), 1.0) else ''}"
+            )
+        print(f"candidates evaluated: {result.evaluations}")
+        for path in written:
+            print(f"wrote {path}")
+    return 0 if result.optimal else 1

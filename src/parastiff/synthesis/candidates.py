@@ -1,0 +1,103 @@
+"""The candidates of a design: the template run by xacro at each set of arguments, once, and what the indices read.
+
+The template stays the one source of the geometry: every candidate is the URDF xacro writes
+for its arguments, loaded as any model is. xacro in the process takes ~0.1 s a candidate,
+so each distinct set of arguments is rendered once (an LRU cache keyed by the arguments'
+text): an optimiser's line searches, a start revisited and the report's final evaluation
+reuse it.
+
+Each candidate is evaluated on its record with the strokes and joint ranges lifted
+(:func:`relaxed_record`): a design's constraints take the legs' lengths and the joints'
+angles as smooth functions instead of a pose that is suddenly unreachable; whether every
+pose is reachable with the limits on is checked separately (:attr:`Candidate.unreachable`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections import OrderedDict
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..batch import BatchGeometry
+from ..errors import ParastiffError
+from ..importing import load_mechanism_from_string
+from ..model.build import render_template
+
+if TYPE_CHECKING:
+    from ..kinematics.mechanism import Mechanism
+    from .spec import DesignSpec
+
+Array = NDArray[np.float64]
+
+CACHE_SIZE = 512
+"""Candidates kept (a mechanism and its URDF text are ~1 MB)."""
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """One design: its arguments, URDF, mechanism and records, or why it could not be built.
+
+    Attributes:
+        arguments: the template's arguments.
+        urdf: the text xacro wrote (empty when the template failed).
+        mechanism: the loaded model, or None.
+        relaxed: its record with strokes and joint ranges lifted, or None.
+        failure: why the candidate is not a mechanism (xacro or the loader's one line), or None.
+
+    """
+
+    arguments: dict[str, str]
+    urdf: str
+    mechanism: Mechanism | None
+    relaxed: BatchGeometry | None
+    failure: str | None = None
+
+    def poses(self, offsets: Array) -> Array:
+        """The workspace of this candidate: its home pose plus ``offsets`` (N x 6) [m, rad]."""
+        assert self.mechanism is not None
+        return np.asarray(self.mechanism.home_pose.as_vector())[None, :] + offsets
+
+
+def relaxed_record(record: BatchGeometry) -> BatchGeometry:
+    """``record`` with every stroke and joint range lifted (fixed lengths kept fixed)."""
+    low = np.where(record.fixed_length, record.min_length, 0.0)
+    high = np.where(record.fixed_length, record.max_length, np.inf)
+    return dataclasses.replace(record, min_length=low, max_length=high, joint_ranges=None)
+
+
+class CandidateCache:
+    """Renders and loads the candidates of one spec, each distinct set of arguments once.
+
+    Attributes:
+        renders: xacro runs so far (distinct candidates).
+
+    """
+
+    def __init__(self, spec: DesignSpec, size: int = CACHE_SIZE) -> None:
+        self.spec = spec
+        self.size = size
+        self.renders = 0
+        self._cache: OrderedDict[tuple[tuple[str, str], ...], Candidate] = OrderedDict()
+
+    def candidate(self, values: dict[str, float]) -> Candidate:
+        """The candidate whose variables are ``values`` (the template's units)."""
+        arguments = self.spec.arguments(values)
+        key = tuple(sorted(arguments.items()))
+        if key in self._cache:
+            self._cache.move_to_end(key)
+            return self._cache[key]
+        self.renders += 1
+        try:
+            urdf = render_template(self.spec.template, arguments, robot_name=self.spec.template.name.removesuffix(".urdf.xacro"))
+            mech = load_mechanism_from_string(urdf, source=self.spec.template.name, name="candidate")
+            made = Candidate(arguments, urdf, mech, relaxed_record(mech.batch_geometry))
+        except ParastiffError as exc:
+            made = Candidate(arguments, "", None, None, str(exc).splitlines()[0][:300])
+        self._cache[key] = made
+        if len(self._cache) > self.size:
+            self._cache.popitem(last=False)
+        return made

@@ -1,0 +1,193 @@
+"""One candidate over the workspace: the objective's worst case, every constraint's, and the margins an optimiser reads.
+
+"Worst case" is the minimum over the workspace (and over an index's columns: legs, joints)
+for a maximised index or a ``min`` bound, the maximum for a minimised one or a ``max``
+bound. Besides the spec's [[constraint]] tables every candidate must keep
+
+- its legs inside their strokes at every pose: min_length <= |A_i B_i| <= max_length, the
+  template's own limits (no [[constraint]] needed);
+- every joint inside its cone, where the template gives one (``joint_angle`` against the
+  base and platform cones);
+- every pose reachable and regular with every limit on (the batch's status: a U joint's
+  revolute limits, a singular pose).
+
+The first two are smooth margins (the optimiser's constraints); the last is checked as is.
+Margins are scaled: an index's by its bound (or by the objective's size), a length's by the
+stroke, an angle's in radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..batch import analyze_many
+from ..batch.kernels.status import NAMES, OK
+from ..workspace.map_indices import MAP_INDICES, MapLoad
+from .candidates import Candidate
+from .spec import Constraint, DesignSpec
+
+Array = NDArray[np.float64]
+
+BOUND_TOLERANCE = 1e-7
+"""A bound counts as met within this fraction of its size (the optimiser's constraint tolerance)."""
+
+FAILED_MARGIN = -1.0
+"""The margin of every constraint of a candidate that is not a mechanism (a scaled violation)."""
+
+
+@dataclass(frozen=True)
+class Bound:
+    """One bound of a constraint at a candidate: its worst value over the workspace and the pose where it is."""
+
+    index: str
+    kind: str  # "min" or "max"
+    bound: float
+    value: float
+    pose: int
+
+    @property
+    def met(self) -> bool:
+        """Whether the worst value keeps the bound, within :data:`BOUND_TOLERANCE` of the bound's size."""
+        slack = BOUND_TOLERANCE * max(abs(self.bound), 1e-300)
+        return self.value >= self.bound - slack if self.kind == "min" else self.value <= self.bound + slack
+
+
+@dataclass(frozen=True)
+class Evaluation:
+    """A candidate evaluated over the workspace.
+
+    Attributes:
+        candidate: what was evaluated.
+        objective: the objective index's worst case (its unit), NaN for a failed candidate.
+        worst_pose: the workspace pose where it is (row of the offsets), -1 when failed.
+        samples: the objective's every column at every pose (N m), for the epigraph (the worst
+            leg changing is then no kink; two eigenvalues crossing still is one).
+        bounds: every constraint bound's worst case (the spec's, then strokes and cones).
+        margins: the scaled margins the optimiser keeps >= 0 (every pose, every column).
+        unreachable: why a workspace pose is unreachable or singular with every limit on, or None.
+
+    """
+
+    candidate: Candidate
+    objective: float
+    worst_pose: int
+    samples: Array
+    bounds: tuple[Bound, ...] = ()
+    margins: Array = field(default_factory=lambda: np.zeros(0))
+    unreachable: str | None = None
+
+    @property
+    def failure(self) -> str | None:
+        """Why the candidate is infeasible (the first reason), or None."""
+        if self.candidate.failure is not None:
+            return self.candidate.failure
+        for b in self.bounds:
+            if not b.met:
+                sign = ">=" if b.kind == "min" else "<="
+                return f"{b.index} {sign} {b.bound:g} is not met: {b.value:.6g} at workspace pose {b.pose}"
+        return self.unreachable
+
+
+def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpec) -> Array:
+    """An index at every pose on the candidate's relaxed record: N x m values (m = 1 for a one-column index)."""
+    assert candidate.mechanism is not None
+    load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed)
+    values, _ = MAP_INDICES[index].evaluate(candidate.mechanism, poses, load)
+    values = np.asarray(values, dtype=np.float64)
+    return values[:, None] if values.ndim == 1 else values
+
+
+def worst(values: Array, kind: str) -> tuple[float, int]:
+    """The worst value of N x m ``values`` for a ``kind`` ("max": the smallest is worst) and its pose; NaN counts as worst."""
+    if np.isnan(values).any():
+        row = int(np.flatnonzero(np.isnan(values).any(axis=1))[0])
+        return float("nan"), row
+    per_pose = values.min(axis=1) if kind == "max" else values.max(axis=1)
+    row = int(np.argmin(per_pose) if kind == "max" else np.argmax(per_pose))
+    return float(per_pose[row]), row
+
+
+def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.0) -> Evaluation:
+    """The objective, the bounds and the margins of ``candidate`` over the spec's workspace (module docstring)."""
+    n_poses, columns = spec.offsets.shape[0], 1
+    if candidate.mechanism is None or candidate.relaxed is None:
+        return Evaluation(candidate, float("nan"), -1, np.full(n_poses * columns, np.nan))
+    poses = candidate.poses(spec.offsets)
+    name, sense = spec.objective
+    values = index_values(candidate, name, poses, spec)
+    objective, pose = worst(values, sense)
+    samples = values.ravel()
+    bounds: list[Bound] = []
+    margins: list[Array] = []
+    for c in spec.constraints:
+        _bound_margins(c, index_values(candidate, c.index, poses, spec), objective_scale if c.index == name else None, bounds, margins)
+    _stroke_margins(candidate, poses, spec, bounds, margins)
+    _cone_margins(candidate, poses, spec, bounds, margins)
+    return Evaluation(
+        candidate,
+        objective,
+        pose,
+        samples,
+        tuple(bounds),
+        np.concatenate(margins) if margins else np.zeros(0),
+        _unreachable(candidate, poses, spec),
+    )
+
+
+def _bound_margins(c: Constraint, values: Array, scale: float | None, bounds: list[Bound], margins: list[Array]) -> None:
+    for kind, bound in (("min", c.min), ("max", c.max)):
+        if bound is None:
+            continue
+        value, pose = worst(values, "max" if kind == "min" else "min")
+        bounds.append(Bound(c.index, kind, bound, value, pose))
+        size = max(abs(bound), scale or 0.0, 1e-300)
+        margin = (values - bound) if kind == "min" else (bound - values)
+        margins.append(np.nan_to_num(margin.ravel() / size, nan=FAILED_MARGIN))
+
+
+def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array]) -> None:
+    mech = candidate.mechanism
+    assert mech is not None
+    record = mech.batch_geometry
+    moving = ~np.asarray(record.fixed_length)
+    if not moving.any():
+        return
+    lengths = index_values(candidate, "leg_length", poses, spec)[:, moving]
+    low, high = np.asarray(record.min_length)[moving], np.asarray(record.max_length)[moving]
+    stroke = np.maximum(high - low, 1e-9)
+    for kind, limit in (("min", low), ("max", high)):
+        margin = (lengths - limit) / stroke if kind == "min" else (limit - lengths) / stroke
+        row, col = np.unravel_index(int(np.argmin(margin)), margin.shape)
+        bounds.append(Bound("leg_length", kind, float(limit[col]), float(lengths[row, col]), int(row)))
+        margins.append(margin.ravel())
+
+
+def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array]) -> None:
+    mech = candidate.mechanism
+    assert mech is not None
+    ranges = mech.batch_geometry.joint_ranges
+    if ranges is None:
+        return
+    cones = np.degrees(np.concatenate([np.asarray(ranges.base_cone), np.asarray(ranges.platform_cone)]))
+    limited = np.isfinite(cones)
+    if not limited.any():
+        return
+    angles = index_values(candidate, "joint_angle", poses, spec)[:, limited]
+    margin = np.radians(cones[limited] - angles)
+    row, col = np.unravel_index(int(np.argmin(margin)), margin.shape)
+    bounds.append(Bound("joint_angle", "max", float(cones[limited][col]), float(angles[row, col]), int(row)))
+    margins.append(margin.ravel())
+
+
+def _unreachable(candidate: Candidate, poses: Array, spec: DesignSpec) -> str | None:
+    mech = candidate.mechanism
+    assert mech is not None
+    status = np.asarray(analyze_many(mech.batch_geometry, poses, spec.wrench).status)
+    bad = np.flatnonzero(status != OK)
+    if bad.size == 0:
+        return None
+    first = int(bad[0])
+    return f"workspace pose {first} is {NAMES.get(int(status[first]), 'not analysed')} with the template's limits ({bad.size} of {len(status)} poses)"

@@ -1,0 +1,284 @@
+"""Design synthesis: the spec, the candidates (xacro's own output), the indices, the gradients, and optima checked independently.
+
+The brute-force oracle takes from parastiff only the joint points of one rendered candidate
+(checked to scale with the platform radius against a second rendering) and computes its own
+K = sum E A / L s s^T with numpy over a grid of the two variables.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import parastiff
+from parastiff.cli.main import main
+from parastiff.synthesis import design, read_spec
+from parastiff.synthesis.candidates import CandidateCache
+from parastiff.synthesis.optimize import STEP, Problem
+from parastiff.workspace.map_indices import MAP_INDICES, MapLoad
+
+SPS = "SPS,SPS,SPS,SPS,SPS,SPS"
+PROBLEM = {
+    "template": "stewart_gough",
+    "args": {"limb_types": SPS, "min_length": 0.05, "max_length": 1.0},
+    "variables": {"height": [0.1, 0.5], "platform_radius": [0.08, 0.2]},
+    "workspace": {"x": [-0.01, 0.01, 3], "yaw": [-0.05, 0.05, 3]},
+    "objective": {"maximize": "stiffness_x"},
+    "constraint": [{"index": "stiffness_z", "min": 9.5e9}],
+}
+"""Stiff sideways against stiff upwards: lowering the platform trades one for the other, so the bound on
+stiffness_z is active at the optimum."""
+
+ROD_AREA = math.pi * 0.06**2 / 4  # the template's default diameter
+YOUNG = 2.1e11
+
+
+def rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    cr, sr, cp, sp, cy, sy = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch), math.cos(yaw), math.sin(yaw)
+    return np.array(
+        [
+            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+            [-sp, cp * sr, cp * cr],
+        ]
+    )
+
+
+def own_stiffness(base: np.ndarray, local: np.ndarray, pose: np.ndarray) -> np.ndarray:
+    """K = sum E A / L $ $^T of SPS legs at a pose (the paper's eq. 11, the test's own numpy)."""
+    rotation, p = rpy(*pose[3:]), pose[:3]
+    tips = local @ rotation.T + p
+    axis = tips - base
+    lengths = np.linalg.norm(axis, axis=1)
+    s = axis / lengths[:, None]
+    lines = np.hstack([s, np.cross(tips - p, s)])
+    return (lines.T * (YOUNG * ROD_AREA / lengths)) @ lines
+
+
+def test_a_candidate_is_xacros_own_output_rendered_once():
+    spec = read_spec(PROBLEM)
+    cache = CandidateCache(spec)
+    values = {"height": 0.31, "platform_radius": 0.137}
+    candidate = cache.candidate(values)
+    assert cache.candidate(dict(values)) is candidate and cache.renders == 1  # cached by arguments
+    command = [str(Path(sys.executable).parent / "xacro"), str(spec.template), *(f"{k}:={v}" for k, v in spec.arguments(values).items())]
+    text = subprocess.run(command, check=True, capture_output=True, text=True).stdout
+    # the same document: every element and attribute (comments aside) of xacro's command line and of the candidate
+    assert elements(candidate.urdf) == elements(text)
+
+
+def elements(text: str) -> list[tuple[str, list[tuple[str, str]]]]:
+    import xml.etree.ElementTree as ET
+
+    return [(e.tag, sorted(e.attrib.items())) for e in ET.fromstring(text).iter()]
+
+
+def test_the_stiffness_indices_are_those_of_the_single_pose_k():
+    """Every K index of the registry at three poses against the single-pose path's K (1e-12: the batch agrees to rounding)."""
+    mech = parastiff.load("paper_6sps")
+    poses = mech.home_pose.as_vector() + np.array(
+        [[0, 0, 0, 0, 0, 0], [0.02, -0.01, 0.01, 0.05, 0, 0.1], [-0.01, 0.02, -0.02, 0, -0.08, 0]]
+    )
+    load = MapLoad(np.array([0, 0, -1.0, 0, 0, 0]))
+    for row, pose in enumerate(poses):
+        k = mech.at(pose).stiffness_matrix
+        c = np.linalg.inv(k)
+        s = np.diag([1, 1, 1, 1 / mech.characteristic_length, 1 / mech.characteristic_length, 1 / mech.characteristic_length])
+        expected = {
+            "min_translational_stiffness": np.linalg.eigvalsh(k[:3, :3])[0],
+            "min_rotational_stiffness": np.linalg.eigvalsh(k[3:, 3:])[0],
+            "translational_condition": np.linalg.cond(k[:3, :3]),
+            "rotational_condition": np.linalg.cond(k[3:, 3:]),
+            "condition": np.linalg.cond(s @ k @ s),
+            **{f"stiffness_{a}": 1.0 / c[j, j] for j, a in enumerate(["x", "y", "z", "rx", "ry", "rz"])},
+        }
+        for name, value in expected.items():
+            got = np.asarray(MAP_INDICES[name].evaluate(mech, poses, load)[0])[row]
+            got = got.min() if np.ndim(got) else got
+            assert got == pytest.approx(value, rel=1e-9), name
+
+
+def test_the_leg_indices_are_those_of_the_configuration():
+    mech = parastiff.load("paper_6sps")
+    pose = mech.home_pose.as_vector() + [0.03, -0.02, 0.02, 0.1, -0.05, 0.2]
+    cfg = mech.at(pose)
+    load = MapLoad(np.array([0, 0, -1.0, 0, 0, 0]))
+    lengths = MAP_INDICES["leg_length"].evaluate(mech, pose[None], load)[0][0]
+    assert np.allclose(lengths, cfg.limb_lengths(), rtol=0, atol=1e-12)
+    home = mech.home()
+    d0 = np.array([np.subtract(lk.platform_point, lk.base_point) for lk in home.limbs])
+    d = np.array([np.subtract(lk.platform_point, lk.base_point) for lk in cfg.limbs])
+    d0, d = d0 / np.linalg.norm(d0, axis=1)[:, None], d / np.linalg.norm(d, axis=1)[:, None]
+    base_angle = np.degrees(np.arccos((d * d0).sum(axis=1)))
+    platform_angle = np.degrees(np.arccos(((d @ cfg.pose.rotation) * (d0 @ home.pose.rotation)).sum(axis=1)))
+    angles = MAP_INDICES["joint_angle"].evaluate(mech, pose[None], load)[0][0]
+    assert np.allclose(angles, np.concatenate([base_angle, platform_angle]), rtol=0, atol=1e-9)
+    # the smallest distance between two legs, by sampling each pair of segments densely (error below the sample step squared)
+    t = np.linspace(0.0, 1.0, 801)
+    points = [np.asarray(lk.base_point) + t[:, None] * np.subtract(lk.platform_point, lk.base_point) for lk in cfg.limbs]
+    sampled = min(np.linalg.norm(points[i][:, None] - points[j][None], axis=2).min() for i in range(6) for j in range(i + 1, 6))
+    clearance = MAP_INDICES["leg_clearance"].evaluate(mech, pose[None], load)[0][0]
+    assert clearance <= sampled + 1e-12 and sampled - clearance < 1e-6
+
+
+def test_forward_differences_agree_with_central_ones():
+    spec = read_spec(PROBLEM)
+    problem = Problem(spec, CandidateCache(spec))
+    u = np.array([0.37, 0.61])
+    forward = np.vstack(problem.jacobians(u))
+    central = np.zeros_like(forward)
+    h = 1e-5
+    for j in range(2):
+        step = np.zeros(2)
+        step[j] = h
+        plus = np.concatenate([problem.samples(u + step), problem.margins(u + step)])
+        minus = np.concatenate([problem.samples(u - step), problem.margins(u - step)])
+        central[:, j] = (plus - minus) / (2 * h)
+    # forward differences are first order: the error is ~STEP times the second derivative (~1e-6 relative here)
+    assert np.abs(forward - central).max() < 100 * STEP * np.abs(central).max()
+
+
+@pytest.fixture(scope="module")
+def optimum():
+    return design(PROBLEM)
+
+
+@pytest.mark.slow  # ~9000 grid points of the own numpy stiffness
+def test_the_optimum_beats_a_brute_force_grid_of_the_tests_own_stiffness(optimum):
+    assert optimum.optimal, optimum.status
+    spec = read_spec(PROBLEM)
+    cache = CandidateCache(spec)
+    probe = cache.candidate({"height": 0.3, "platform_radius": 0.1}).mechanism.batch_geometry
+    other = cache.candidate({"height": 0.3, "platform_radius": 0.15}).mechanism.batch_geometry
+    assert np.allclose(other.platform_points, probe.platform_points * 1.5, rtol=0, atol=1e-14)  # the joints scale with the radius
+    assert np.allclose(other.base_points, probe.base_points, rtol=0, atol=1e-15)  # rounding of the frames only
+    base = np.asarray(probe.base_points)
+
+    def grid_best(heights: np.ndarray, radii: np.ndarray) -> tuple[float, float, float]:
+        best = (-np.inf, 0.0, 0.0)
+        for h in heights:
+            for r in radii:
+                local = np.asarray(probe.platform_points) * (r / 0.1)
+                worst_x, worst_z = np.inf, np.inf
+                for offset in spec.offsets:
+                    c = np.linalg.inv(own_stiffness(base, local, np.array([0, 0, h, 0, 0, 0]) + offset))
+                    worst_x, worst_z = min(worst_x, 1 / c[0, 0]), min(worst_z, 1 / c[2, 2])
+                if worst_z >= 9.5e9 and worst_x > best[0]:
+                    best = (worst_x, h, r)
+        return best
+
+    coarse = grid_best(np.linspace(0.1, 0.5, 81), np.linspace(0.08, 0.2, 61))
+    # the optimum sits on the steep boundary worst stiffness_z = 9.5e9: a finer grid about the coarse best
+    fine = grid_best(np.linspace(coarse[1] - 0.005, coarse[1] + 0.005, 101), np.linspace(coarse[2] - 0.004, coarse[2] + 0.004, 41))
+    assert fine[0] >= coarse[0]
+    assert optimum.objective >= fine[0] * (1 - 1e-9)  # no grid point does better
+    assert optimum.objective <= fine[0] * (1 + 2e-3)  # and the fine grid comes within its spacing of it
+    assert abs(optimum.variables["height"] - fine[1]) <= 2e-4
+
+
+def test_kkt_holds_at_the_active_constraint(optimum):
+    """At the optimum the objective's gradient is a non-negative multiple of the active bound's (two variables)."""
+    spec = read_spec(PROBLEM)
+    problem = Problem(spec, CandidateCache(spec))
+    u = problem.scaled(optimum.variables)
+    bound = optimum.evaluation.bounds[0]
+    assert bound.index == "stiffness_z" and optimum.as_dict()["constraints"][0]["active"]
+    n = spec.offsets.shape[0]
+    js, jm = problem.jacobians(u)
+    objective_grad = js[optimum.evaluation.worst_pose]
+    constraint_grad = jm[bound.pose]  # the stiffness_z margin at its worst pose (the first n margins)
+    assert bound.pose < n
+    multiplier = float(objective_grad @ constraint_grad) / float(constraint_grad @ constraint_grad)
+    assert multiplier < 0.0  # maximising f with g = (value - bound) / |bound| >= 0: grad f = -mu grad g, mu >= 0
+    residual = objective_grad - multiplier * constraint_grad
+    assert np.linalg.norm(residual) < 1e-3 * np.linalg.norm(objective_grad)
+
+
+def test_the_command_line_prints_the_stable_json_and_writes_the_files(tmp_path, capsys):
+    spec = tmp_path / "spec.toml"
+    spec.write_text(
+        """template = "stewart_gough"
+[args]
+limb_types = "SPS,SPS,SPS,SPS,SPS,SPS"
+min_length = 0.05
+max_length = 1.0
+[variables]
+height = [0.1, 0.5]
+platform_radius = [0.08, 0.2]
+[workspace]
+poses = "home"
+[objective]
+maximize = "stiffness_x"
+[[constraint]]
+index = "stiffness_z"
+min = 9.5e9
+""",
+        encoding="utf-8",
+    )
+    assert main(["design", str(spec), "--json", "-o", str(tmp_path / "out")]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["status"] == "optimal"
+    assert set(out) >= {"status", "variables", "objective", "constraints", "evaluations", "initial"}
+    assert set(out["variables"]) == {"height", "platform_radius"} and out["initial"]["variables"]["height"] == pytest.approx(0.3)
+    assert out["constraints"][0]["index"] == "stiffness_z" and out["constraints"][0]["active"]
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["convergence.png", "design.toml", "report.md", "stewart_gough.urdf"]
+    chosen = (tmp_path / "out" / "design.toml").read_text(encoding="utf-8")
+    assert f"height = {out['variables']['height']!r}" in chosen
+    # the objective printed is the worst case recomputed at the variables: the written URDF gives it again
+    mech = parastiff.load(tmp_path / "out" / "stewart_gough.urdf")
+    k = mech.home().stiffness_matrix
+    assert 1.0 / np.linalg.inv(k)[0, 0] == pytest.approx(out["objective"]["value"], rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"constraint": [{"index": "f2", "min": 1}]}, "[[constraint]] 1 index 'f2' is unknown; indices: vwi"),
+        ({"variables": {"height": [0.5, 0.1]}}, "[variables] height = [0.5, 0.1] is empty"),
+        ({"variables": {"heigth": [0.1, 0.5]}}, "'heigth' is not an argument of stewart_gough.urdf.xacro"),
+        ({"objective": {"maximize": "vwi", "minimize": "f1"}}, "[objective] takes one of maximize"),
+        ({"workspace": {"z": [0, 1, 2], "w": [0, 1, 2]}}, "[workspace] 'w' is not an axis"),
+    ],
+)
+def test_a_bad_spec_is_one_line_naming_the_key(tmp_path, capsys, change, message):
+    spec = {**PROBLEM, **change}
+    path = tmp_path / "spec.toml"
+    path.write_text(_toml(spec), encoding="utf-8")
+    assert main(["design", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]
+
+
+def test_an_infeasible_spec_ends_infeasible_naming_the_constraint(tmp_path, capsys):
+    spec = {**PROBLEM, "constraint": [{"index": "stiffness_z", "min": 1e12}]}
+    path = tmp_path / "spec.toml"
+    path.write_text(_toml(spec), encoding="utf-8")
+    assert main(["design", str(path)]) == 1
+    out = capsys.readouterr().out
+    assert "status: infeasible: stiffness_z >= 1e+12 is not met" in out
+
+
+def _toml(spec: dict) -> str:
+    """A small TOML writer for these specs (strings, numbers, lists, tables, one array of tables)."""
+
+    def value(v: object) -> str:
+        if isinstance(v, str):
+            return json.dumps(v)
+        if isinstance(v, list):
+            return "[" + ", ".join(value(x) for x in v) + "]"
+        return repr(v)
+
+    lines = [f"template = {value(spec['template'])}"]
+    for key in ("args", "variables", "workspace", "objective"):
+        lines.append(f"[{key}]")
+        lines += [f"{k} = {value(v)}" for k, v in spec[key].items()]
+    for c in spec.get("constraint", []):
+        lines.append("[[constraint]]")
+        lines += [f"{k} = {value(v)}" for k, v in c.items()]
+    return "\n".join(lines) + "\n"
