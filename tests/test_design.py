@@ -282,3 +282,58 @@ def _toml(spec: dict) -> str:
         lines.append("[[constraint]]")
         lines += [f"{k} = {value(v)}" for k, v in c.items()]
     return "\n".join(lines) + "\n"
+
+
+PARETO = {**{k: v for k, v in PROBLEM.items() if k not in ("objective", "constraint")}, "workspace": {"poses": "home"}}
+PARETO["objective"] = {"pareto": ["stiffness_x", "stiffness_z"]}
+PARETO["optimizer"] = {"population": 8, "generations": 3, "seed": 7}
+
+
+@pytest.mark.slow  # two NSGA-II runs of 8 x 3 candidates
+def test_the_pareto_front_has_no_dominated_point_and_is_reproducible():
+    pytest.importorskip("pymoo")
+    first = design(PARETO)
+    assert first.optimal and len(first.front) >= 2
+    points = np.array([[p.objectives["stiffness_x"], p.objectives["stiffness_z"]] for p in first.front])  # both maximised
+    for i, a in enumerate(points):
+        for j, b in enumerate(points):
+            if i != j:
+                assert not (np.all(b >= a) and np.any(b > a)), (a, b)
+    # each point's objectives are its worst cases, recomputed: the test's own K of the design gives them
+    spec = read_spec(PARETO)
+    probe = CandidateCache(spec).candidate(first.front[0].variables).mechanism
+    c = np.linalg.inv(probe.home().stiffness_matrix)
+    assert 1 / c[0, 0] == pytest.approx(first.front[0].objectives["stiffness_x"], rel=1e-9)
+    assert 1 / c[2, 2] == pytest.approx(first.front[0].objectives["stiffness_z"], rel=1e-9)
+    again = design(PARETO)
+    assert [p.variables for p in again.front] == [p.variables for p in first.front]  # the seed fixes the run
+
+
+def test_a_pareto_spec_lists_two_or_three_distinct_indices():
+    for objective, message in (
+        ({"pareto": ["vwi"]}, "two or three indices"),
+        ({"pareto": ["vwi", "vwi"]}, "names an index twice"),
+        ({"pareto": ["vwi", "f1"], "maximize": "vwi"}, "and alone"),
+    ):
+        with pytest.raises(parastiff.InvalidInputError, match=message):
+            read_spec({**PARETO, "objective": objective})
+
+
+EXAMPLES = Path(__file__).parents[1] / "examples" / "design"
+
+
+def test_the_example_specs_parse():
+    for path in sorted(EXAMPLES.glob("*.toml")):
+        assert read_spec(path).variables, path
+
+
+@pytest.mark.slow  # 16 candidates, f1 pose by pose (~12 s)
+def test_the_precision_hexapod_of_docs_design_md_ends_as_the_page_says():
+    result = design(EXAMPLES / "precision_hexapod.toml")
+    assert result.optimal, result.status
+    active = {b["index"] for b in result.as_dict()["constraints"] if b["active"]}
+    assert active == {"stiffness_z", "leg_clearance"}
+    # the page quotes 1.19402e+07 N/m at beta0 107.699 deg, height 0.219528 m; SLSQP's tolerance
+    # (ftol 1e-8 on the scaled objective) leaves the last digits free
+    assert result.objective == pytest.approx(1.19402e7, rel=1e-4)
+    assert result.variables["platform_beta0"] == pytest.approx(107.699, abs=0.05)

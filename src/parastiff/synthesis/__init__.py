@@ -4,6 +4,7 @@
 - :mod:`.candidates` a candidate: the template rendered by xacro at its arguments (once each) and loaded;
 - :mod:`.evaluate` a candidate over the workspace: worst cases, bounds, the optimiser's margins;
 - :mod:`.optimize` the epigraph search with SLSQP or trust-constr and several starts;
+- :mod:`.pareto` two or three objectives with pymoo's NSGA-II, the front as CSV and PNG;
 - :mod:`.result` what is returned and printed; :mod:`.outputs` the files of ``-o DIR``.
 """
 
@@ -18,16 +19,19 @@ import numpy as np
 from ..errors import InvalidInputError
 from .candidates import CandidateCache
 from .optimize import Problem, Run, feasible, starts
+from .pareto import ParetoResult, pareto_front
 from .result import DesignResult
 from .spec import DesignSpec, read_spec
 
-__all__ = ["DesignResult", "DesignSpec", "design", "read_spec"]
+__all__ = ["DesignResult", "DesignSpec", "ParetoResult", "design", "read_spec"]
 
 
 def design(
     spec: DesignSpec | str | Path | Mapping[str, Any], seed: int | None = None, progress: Callable[[int], None] | None = None
-) -> DesignResult:
+) -> DesignResult | ParetoResult:
     """Search the spec's variables for the best worst case of its objective under its constraints.
+
+    With ``[objective] pareto`` the search is NSGA-II's and the result its front (:mod:`.pareto`).
 
     Args:
         spec: a :class:`DesignSpec`, a TOML file's path or a mapping of its keys.
@@ -43,6 +47,8 @@ def design(
         from dataclasses import replace
 
         chosen = replace(chosen, seed=seed)
+    if chosen.pareto:
+        return pareto_front(chosen, progress)
     cache = CandidateCache(chosen)
     problem = Problem(chosen, cache, progress)
     points = starts(chosen, problem)

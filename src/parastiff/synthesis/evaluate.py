@@ -91,13 +91,21 @@ class Evaluation:
         return self.unreachable
 
 
-def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpec) -> Array:
-    """An index at every pose on the candidate's relaxed record: N x m values (m = 1 for a one-column index)."""
+def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpec, memo: dict[str, Array] | None = None) -> Array:
+    """An index at every pose on the candidate's relaxed record: N x m values (m = 1 for a one-column index).
+
+    ``memo`` keeps the values of one evaluation (an index bounded twice is evaluated once).
+    """
+    if memo is not None and index in memo:
+        return memo[index]
     assert candidate.mechanism is not None
     load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed)
     values, _ = MAP_INDICES[index].evaluate(candidate.mechanism, poses, load)
     values = np.asarray(values, dtype=np.float64)
-    return values[:, None] if values.ndim == 1 else values
+    out = values[:, None] if values.ndim == 1 else values
+    if memo is not None:
+        memo[index] = out
+    return out
 
 
 def worst(values: Array, kind: str) -> tuple[float, int]:
@@ -117,15 +125,18 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
         return Evaluation(candidate, float("nan"), -1, np.full(n_poses * columns, np.nan))
     poses = candidate.poses(spec.offsets)
     name, sense = spec.objective
-    values = index_values(candidate, name, poses, spec)
+    memo: dict[str, Array] = {}
+    values = index_values(candidate, name, poses, spec, memo)
     objective, pose = worst(values, sense)
     samples = values.ravel()
     bounds: list[Bound] = []
     margins: list[Array] = []
     for c in spec.constraints:
-        _bound_margins(c, index_values(candidate, c.index, poses, spec), objective_scale if c.index == name else None, bounds, margins)
-    _stroke_margins(candidate, poses, spec, bounds, margins)
-    _cone_margins(candidate, poses, spec, bounds, margins)
+        _bound_margins(
+            c, index_values(candidate, c.index, poses, spec, memo), objective_scale if c.index == name else None, bounds, margins
+        )
+    _stroke_margins(candidate, poses, spec, bounds, margins, memo)
+    _cone_margins(candidate, poses, spec, bounds, margins, memo)
     return Evaluation(
         candidate,
         objective,
@@ -148,14 +159,16 @@ def _bound_margins(c: Constraint, values: Array, scale: float | None, bounds: li
         margins.append(np.nan_to_num(margin.ravel() / size, nan=FAILED_MARGIN))
 
 
-def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array]) -> None:
+def _stroke_margins(
+    candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: dict[str, Array]
+) -> None:
     mech = candidate.mechanism
     assert mech is not None
     record = mech.batch_geometry
     moving = ~np.asarray(record.fixed_length)
     if not moving.any():
         return
-    lengths = index_values(candidate, "leg_length", poses, spec)[:, moving]
+    lengths = index_values(candidate, "leg_length", poses, spec, memo)[:, moving]
     low, high = np.asarray(record.min_length)[moving], np.asarray(record.max_length)[moving]
     stroke = np.maximum(high - low, 1e-9)
     for kind, limit in (("min", low), ("max", high)):
@@ -165,7 +178,9 @@ def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds
         margins.append(margin.ravel())
 
 
-def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array]) -> None:
+def _cone_margins(
+    candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: dict[str, Array]
+) -> None:
     mech = candidate.mechanism
     assert mech is not None
     ranges = mech.batch_geometry.joint_ranges
@@ -175,7 +190,7 @@ def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: 
     limited = np.isfinite(cones)
     if not limited.any():
         return
-    angles = index_values(candidate, "joint_angle", poses, spec)[:, limited]
+    angles = index_values(candidate, "joint_angle", poses, spec, memo)[:, limited]
     margin = np.radians(cones[limited] - angles)
     row, col = np.unravel_index(int(np.argmin(margin)), margin.shape)
     bounds.append(Bound("joint_angle", "max", float(cones[limited][col]), float(angles[row, col]), int(row)))

@@ -7,10 +7,12 @@ The keys are a stable interface (docs/design.md)::
     [variables]                     # free template arguments: name = [lower, upper]
     [workspace]                     # poses = "home", or offsets from each candidate's home pose:
                                     #   x = [from, to, count], likewise y, z, roll, pitch, yaw
-    [objective]                     # maximize = "INDEX" or minimize = "INDEX": the worst case over the workspace
+    [objective]                     # maximize = "INDEX" or minimize = "INDEX": the worst case over the workspace;
+                                    #   or pareto = ["INDEX", "INDEX"(, "INDEX")]: NSGA-II (extra "pareto"), each the way its index is best
     [[constraint]]                  # index = "INDEX", min and/or max: every pose, every column
     [load]                          # wrench = [Fx, Fy, Fz, Mx, My, Mz] (default [0, 0, -1, 0, 0, 0]), payload = [m, cx, cy, cz]
-    [optimizer]                     # method = "slsqp" or "trust-constr", starts = 1, max_iterations = 60, seed = 0
+    [optimizer]                     # method = "slsqp" or "trust-constr", starts = 1, max_iterations = 60, seed = 0;
+                                    #   with pareto: population = 40, generations = 20
     [initial]                       # the first start's variables (default: the middle of their ranges)
 
 Lengths in m, angles in the template's units (degrees for the built-in ones), indices in
@@ -85,6 +87,8 @@ class DesignSpec:
         payload: carried by the platform (f1, moving_mass), or None.
         method, starts, max_iterations, seed: the optimiser's settings.
         initial: the first start's variables.
+        pareto: the indices of a multi-objective search (two or three), empty for one objective.
+        population, generations: NSGA-II's.
 
     """
 
@@ -101,6 +105,9 @@ class DesignSpec:
     max_iterations: int = 60
     seed: int = 0
     initial: dict[str, float] = field(default_factory=dict)
+    pareto: tuple[str, ...] = ()
+    population: int = 40
+    generations: int = 20
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -174,12 +181,14 @@ def read_spec(source: str | Path | Mapping[str, Any], seed: int | None = None) -
         if not match[0].lower <= value <= match[0].upper:
             raise InvalidInputError(f"{where}: [initial] {name} = {value:g} is outside its range [{match[0].lower:g}, {match[0].upper:g}]")
     load = _table(data, "load", where)
+    objective_table = _table(data, "objective", where)
+    pareto = _pareto(objective_table, where)
     return DesignSpec(
         template=template,
         args=args,
         variables=variables,
         offsets=_workspace(_table(data, "workspace", where), where),
-        objective=_objective(_table(data, "objective", where), where),
+        objective=(pareto[0], MAP_INDICES[pareto[0]].best) if pareto else _objective(objective_table, where),
         constraints=tuple(_constraint(c, i, where) for i, c in enumerate(_tables(data, "constraint", where), start=1)),
         wrench=_wrench(load.get("wrench", [0.0, 0.0, -1.0, 0.0, 0.0, 0.0]), where),
         payload=_payload(load.get("payload"), where),
@@ -188,6 +197,9 @@ def read_spec(source: str | Path | Mapping[str, Any], seed: int | None = None) -
         max_iterations=_count(optimizer.get("max_iterations", 60), "[optimizer] max_iterations", where, 1, 10_000),
         seed=_count(optimizer.get("seed", 0) if seed is None else seed, "seed", where, 0, 2**32 - 1),
         initial=initial,
+        pareto=pareto,
+        population=_count(optimizer.get("population", 40), "[optimizer] population", where, 4, 10_000),
+        generations=_count(optimizer.get("generations", 20), "[optimizer] generations", where, 1, 10_000),
     )
 
 
@@ -280,6 +292,19 @@ def _objective(table: dict[str, Any], where: str) -> tuple[str, str]:
     name = table[senses[0]]
     _index(name, "[objective]", where)
     return str(name), "max" if senses[0] == "maximize" else "min"
+
+
+def _pareto(table: dict[str, Any], where: str) -> tuple[str, ...]:
+    if "pareto" not in table:
+        return ()
+    names = table["pareto"]
+    if set(table) != {"pareto"} or not isinstance(names, list) or not 2 <= len(names) <= 3:
+        raise InvalidInputError(f"{where}: [objective] pareto must list two or three indices, and alone (no maximize or minimize)")
+    for name in names:
+        _index(name, "[objective] pareto", where)
+    if len(set(names)) != len(names):
+        raise InvalidInputError(f"{where}: [objective] pareto names an index twice")
+    return tuple(str(n) for n in names)
 
 
 def _index(name: object, what: str, where: str) -> None:

@@ -17,7 +17,7 @@ is the one place where an index is added: write its function (N x 6 poses and th
   the platform (compressed legs), of the order of the leg strain.
 - ``f1``: the first natural frequency [Hz] of the platform on its legs, payload included
   (:meth:`~parastiff.Mechanism.frequencies_many`: the unloaded K and the closed-loop
-  mass matrix); the wrench and gravity play no part.
+  mass matrix; pose by pose for legs it does not take); the wrench and gravity play no part.
 - from K of every pose (:func:`~parastiff.batch.analyze_many`, :mod:`parastiff.stiffness.indices`):
   ``min_translational_stiffness`` and ``min_rotational_stiffness`` (the smallest eigenvalue
   of K_tt [N/m], of K_rr [N m/rad]; all three are its columns, its worst column the index), ``translational_condition`` and ``rotational_condition``
@@ -139,8 +139,10 @@ def _block_ratio(block: slice) -> Callable[[Array, float], Array]:
 
 
 def _scaled_condition(k: Array, length: float) -> Array:
+    """The 2-norm condition number of S K S: for a symmetric positive definite K the ratio of its extreme eigenvalues."""
     s = np.array([1.0, 1.0, 1.0, *([1.0 / length] * 3)])
-    return np.linalg.cond(k * np.outer(s, s))
+    eig = np.linalg.eigvalsh(k * np.outer(s, s))
+    return np.asarray(np.abs(eig).max(axis=1) / np.abs(eig).min(axis=1), dtype=np.float64)
 
 
 def leg_lines(record: BatchGeometry, poses: Array) -> tuple[Array, Array]:
@@ -249,7 +251,24 @@ def _stiffness_change(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arr
 
 
 def _first_frequency(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-    res = mech.frequencies_many(poses, payload=load.payload)
+    """f1 of every pose [Hz] by :meth:`~parastiff.Mechanism.frequencies_many`.
+
+    For legs it does not take (flexure joints, general legs) pose by pose with
+    :meth:`~parastiff.Configuration.modes` (~20 ms a pose), NaN where a pose is refused.
+    """
+    from ..batch.kernels.status import UNREACHABLE
+    from ..errors import ParastiffError
+
+    try:
+        res = mech.frequencies_many(poses, payload=load.payload)
+    except InvalidInputError:
+        values, status = np.full(poses.shape[0], np.nan), np.zeros(poses.shape[0], dtype=np.int8)
+        for i, pose in enumerate(poses):
+            try:
+                values[i] = mech.at(pose).modes(payload=load.payload).frequencies[0]
+            except ParastiffError:
+                status[i] = UNREACHABLE
+        return values, status
     return np.asarray(res.frequencies[:, 0]), np.asarray(res.status)
 
 

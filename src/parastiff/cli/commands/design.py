@@ -6,6 +6,11 @@ import argparse
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ...synthesis import ParetoResult
+    from ...synthesis.spec import DesignSpec
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -22,7 +27,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run the subcommand: exit 0 when the design is optimal, 1 when not (the reason is printed)."""
-    from ...synthesis import design, read_spec
+    from ...synthesis import ParetoResult, design, read_spec
     from ...synthesis.outputs import write_outputs
 
     spec = read_spec(Path(args.spec), args.seed)
@@ -34,6 +39,8 @@ def run(args: argparse.Namespace) -> int:
     result = design(spec, progress=progress)
     if not args.json and sys.stderr.isatty():
         print(file=sys.stderr)
+    if isinstance(result, ParetoResult):
+        return _report_front(args, spec, result)
     written = write_outputs(Path(args.out), spec, result) if args.out else []
     if args.json:
         out = result.as_dict()
@@ -54,6 +61,29 @@ def run(args: argparse.Namespace) -> int:
                 f"  {b.index} {sign} {b.bound:g}: worst {b.value:.6g}{'  (active)' if abs(b.value - b.bound) <= 1e-4 * max(abs(b.bound), 1.0) else ''}"
             )
         print(f"candidates evaluated: {result.evaluations}")
+        for path in written:
+            print(f"wrote {path}")
+    return 0 if result.optimal else 1
+
+
+def _report_front(args: argparse.Namespace, spec: DesignSpec, result: ParetoResult) -> int:
+    """Print (and with -o write) a Pareto front; exit 0 when it holds a feasible design."""
+    from ...synthesis.pareto import write_front
+
+    names = spec.names
+    written = write_front(Path(args.out), result, names) if args.out else []
+    if args.json:
+        out = result.as_dict()
+        out["files"] = [str(p) for p in written]
+        print(json.dumps(out, indent=2, allow_nan=False))
+    else:
+        print(f"status: {result.status}")
+        heads = [*names, *(f"{n} ({s})" for n, s in result.objectives)]
+        print("  " + "  ".join(f"{h:>22}" for h in heads))
+        for p in result.front:
+            row = [*(p.variables[n] for n in names), *(p.objectives[o] for o, _ in result.objectives)]
+            print("  " + "  ".join(f"{v:>22.6g}" for v in row))
+        print(f"candidates evaluated: {result.evaluations} ({result.population} x {result.generations} generations)")
         for path in written:
             print(f"wrote {path}")
     return 0 if result.optimal else 1

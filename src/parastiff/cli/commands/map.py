@@ -39,7 +39,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default="vwi",
         help="the index drawn (default vwi): vwi, safety_factor (smallest leg safety factor under --gravity/--payload and the wrench), "
         "stiffness_change (relative change of the smallest stiffness eigenvalue under that load), f1 (first natural frequency [Hz], "
-        "with --payload's mass); see docs/workspace.md",
+        "with --payload's mass), or any index of the registry (stiffness_x, condition, leg_clearance...); see docs/workspace.md",
     )
     p.add_argument(
         "--gravity",

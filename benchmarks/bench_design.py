@@ -1,0 +1,94 @@
+"""Benchmark of design synthesis (not a test): a candidate's rendering, its evaluation over 1000 poses, a whole run.
+
+- render: xacro in the process on the stewart_gough template and the model loaded (the
+  candidate's cost, paid once per distinct set of arguments);
+- evaluate: one candidate over a 1000-pose workspace with the objective and constraints
+  of stiffness, leg clearance, joint angle, strokes and cones (no f1), then with f1;
+- run: the two-variable gradient problem of examples/design/stewart_gough_stiffness.toml from the
+  command line (``parastiff design``, the interpreter's start included).
+
+Run: .venv/bin/python benchmarks/bench_design.py [--repeat 7]
+
+Medians over ``--repeat`` runs after a warm-up, with the load average at the start and the
+end (the machine may be shared). Results: docs/design.md, "Speed".
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from parastiff.synthesis import read_spec
+from parastiff.synthesis.candidates import CandidateCache
+from parastiff.synthesis.evaluate import evaluate
+
+ROOT = Path(__file__).resolve().parents[1]
+SPS = "SPS,SPS,SPS,SPS,SPS,SPS"
+WORKSPACE = {"x": [-0.02, 0.02, 10], "y": [-0.02, 0.02, 10], "yaw": [-0.05, 0.05, 10]}  # 1000 poses
+CONSTRAINTS = [
+    {"index": "stiffness_z", "min": 1e8},
+    {"index": "min_rotational_stiffness", "min": 1e5},
+    {"index": "leg_clearance", "min": 0.01},
+    {"index": "joint_angle", "max": 40.0},
+    {"index": "condition", "max": 1e3},
+]
+CLI_SPEC = ROOT / "examples" / "design" / "stewart_gough_stiffness.toml"
+
+
+def median_ms(function, repeat: int) -> tuple[float, float, float]:  # type: ignore[no-untyped-def]
+    function()
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return 1e3 * statistics.median(times), 1e3 * min(times), 1e3 * max(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeat", type=int, default=7)
+    args = parser.parse_args()
+    print(f"load average at the start: {os.getloadavg()[0]:.2f}; {os.cpu_count()} cores")
+    base = {
+        "template": "stewart_gough",
+        "args": {"limb_types": SPS, "base_cone": 60, "platform_cone": 75},
+        "variables": {"height": [0.35, 0.5], "platform_radius": [0.1, 0.18]},
+        "workspace": WORKSPACE,
+        "objective": {"maximize": "min_translational_stiffness"},
+        "constraint": CONSTRAINTS,
+    }
+    spec = read_spec(base)
+    assert spec.offsets.shape[0] == 1000
+    counter = iter(range(10**6))
+
+    def render() -> None:
+        cache = CandidateCache(spec)
+        cache.candidate({"height": 0.43 + 1e-7 * next(counter), "platform_radius": 0.15})
+
+    m, lo, hi = median_ms(render, args.repeat)
+    print(f"render (xacro in the process + load)      {m:8.2f} ms ({lo:.2f}..{hi:.2f})")
+    candidate = CandidateCache(spec).candidate({"height": 0.43, "platform_radius": 0.15})
+    m1, lo, hi = median_ms(lambda: evaluate(candidate, spec), args.repeat)
+    print(f"evaluate, 1000 poses, 5 constraints       {m1:8.2f} ms ({lo:.2f}..{hi:.2f})")
+    with_f1 = read_spec({**base, "constraint": [*CONSTRAINTS, {"index": "f1", "min": 50.0}]})
+    m2, lo, hi = median_ms(lambda: evaluate(candidate, with_f1), max(3, args.repeat // 2))
+    print(f"evaluate, the same and f1                 {m2:8.2f} ms ({lo:.2f}..{hi:.2f})   f1's share {m2 - m1:.2f} ms")
+    command = [sys.executable, "-m", "parastiff", "design", str(CLI_SPEC), "--json"]
+    times = []
+    for _ in range(3):
+        start = time.perf_counter()
+        out = subprocess.run(command, check=False, capture_output=True, text=True, cwd=ROOT)
+        times.append(time.perf_counter() - start)
+    assert out.returncode == 0, out.stderr
+    print(f"parastiff design (two variables, 9 poses) {1e3 * statistics.median(times):8.0f} ms (of 3 runs; start included)")
+    print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,178 @@
+"""Two or three objectives at once: pymoo's NSGA-II over the candidates, its front as CSV and PNG (extra ``pareto``).
+
+Each objective is its index's worst case over the workspace, taken the way the index is
+best (:attr:`~parastiff.workspace.map_indices.MapIndex.best`: a maximised one's smallest
+value over the poses). A candidate's constraint is the smallest of its scaled margins
+(:mod:`.evaluate`: the spec's bounds, the strokes, the cones) and whether every pose is
+reachable with every limit on; NSGA-II ranks infeasible candidates after feasible ones
+(pymoo's constraint domination). The front reported is the non-dominated feasible set of
+the last population, with every objective recomputed in its index's unit. The run is
+reproducible: pymoo's generator is seeded with the spec's seed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..errors import OptionalDependencyError
+from ..workspace.map_indices import MAP_INDICES
+from .candidates import CandidateCache
+from .evaluate import evaluate, index_values, worst
+from .spec import DesignSpec
+
+Array = NDArray[np.float64]
+
+FAILED = 1e300
+"""The objective value (to minimise) of a candidate that is not a mechanism."""
+
+
+@dataclass(frozen=True)
+class ParetoPoint:
+    """A design of the front: its variables and its objectives' worst cases (their units)."""
+
+    variables: dict[str, float]
+    objectives: dict[str, float]
+
+
+@dataclass(frozen=True)
+class ParetoResult:
+    """The front and how it was found.
+
+    Attributes:
+        status: "pareto", or "infeasible: ..." when no candidate of the last population is feasible.
+        objectives: the indices, in the spec's order, and "max" or "min" for each.
+        front: the non-dominated feasible designs, sorted by the first objective.
+        evaluations: distinct candidates rendered and evaluated.
+        generations, population: NSGA-II's.
+
+    """
+
+    status: str
+    objectives: tuple[tuple[str, str], ...]
+    front: tuple[ParetoPoint, ...]
+    evaluations: int
+    generations: int
+    population: int
+
+    @property
+    def optimal(self) -> bool:
+        return self.status == "pareto"
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON of ``parastiff design --json`` for a Pareto spec."""
+        return {
+            "status": self.status,
+            "objectives": [{"index": name, "sense": sense} for name, sense in self.objectives],
+            "front": [{"variables": p.variables, "objectives": p.objectives} for p in self.front],
+            "evaluations": self.evaluations,
+            "generations": self.generations,
+            "population": self.population,
+        }
+
+
+def objective_values(spec: DesignSpec, cache: CandidateCache, values: dict[str, float]) -> tuple[Array, float, str | None]:
+    """(each objective's worst case in its unit, the constraint (<= 0 feasible), why infeasible) of one candidate."""
+    candidate = cache.candidate(values)
+    e = evaluate(candidate, spec)
+    if candidate.mechanism is None:
+        return np.full(len(spec.pareto), np.nan), 1.0, candidate.failure
+    poses = candidate.poses(spec.offsets)
+    worsts = np.array([worst(index_values(candidate, name, poses, spec), MAP_INDICES[name].best)[0] for name in spec.pareto])
+    violation = -float(e.margins.min()) if e.margins.size else -1.0
+    if e.unreachable is not None or not np.isfinite(worsts).all():
+        violation = max(violation, 1.0)
+    return worsts, violation, e.failure
+
+
+def pareto_front(spec: DesignSpec, progress: Callable[[int], None] | None = None) -> ParetoResult:
+    """NSGA-II over the spec's variables (module docstring).
+
+    Raises:
+        OptionalDependencyError: pymoo is not installed (``pip install parastiff[pareto]``).
+
+    """
+    try:
+        from pymoo.algorithms.moo.nsga2 import NSGA2
+        from pymoo.core.problem import Problem
+        from pymoo.optimize import minimize
+    except ImportError:
+        raise OptionalDependencyError("a Pareto design needs pymoo: pip install parastiff[pareto]") from None
+    cache = CandidateCache(spec)
+    senses = np.array([1.0 if MAP_INDICES[n].best == "max" else -1.0 for n in spec.pareto])
+    lower, upper = spec.lower, spec.upper
+
+    def values_of(x: Array) -> dict[str, float]:
+        return dict(zip(spec.names, (float(v) for v in x), strict=True))
+
+    class Designs(Problem):
+        def __init__(self) -> None:
+            super().__init__(n_var=len(spec.names), n_obj=len(spec.pareto), n_ieq_constr=1, xl=lower, xu=upper)
+
+        def _evaluate(self, x: Array, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
+            f, g = np.empty((x.shape[0], len(spec.pareto))), np.empty((x.shape[0], 1))
+            for row, point in enumerate(x):
+                worsts, violation, _ = objective_values(spec, cache, values_of(point))
+                f[row] = np.where(np.isfinite(worsts), -senses * worsts, FAILED)  # pymoo minimises
+                g[row, 0] = violation
+            out["F"], out["G"] = f, g
+            if progress is not None:
+                progress(cache.renders)
+
+    result = minimize(Designs(), NSGA2(pop_size=spec.population), ("n_gen", spec.generations), seed=spec.seed, verbose=False)
+    points: list[ParetoPoint] = []
+    xs = np.atleast_2d(result.X) if result.X is not None else np.zeros((0, len(spec.names)))
+    for x in xs:
+        worsts, violation, _ = objective_values(spec, cache, values_of(x))
+        if violation <= 0.0:
+            points.append(ParetoPoint(values_of(x), dict(zip(spec.pareto, (float(v) for v in worsts), strict=True))))
+    points.sort(key=lambda p: p.objectives[spec.pareto[0]])
+    objectives = tuple((name, MAP_INDICES[name].best) for name in spec.pareto)
+    status = "pareto" if points else "infeasible: no candidate of the last population keeps every bound"
+    return ParetoResult(status, objectives, tuple(points), cache.renders, spec.generations, spec.population)
+
+
+def write_front(folder: Path, result: ParetoResult, names: tuple[str, ...]) -> list[Path]:
+    """``front.csv`` and ``front.png`` in ``folder`` (made if missing), both or neither."""
+    from ..files import make_folder, write_together
+
+    make_folder(folder)
+    payloads: dict[Path, str | bytes] = {folder / "front.csv": front_csv(result, names), folder / "front.png": front_png(result)}
+    return write_together(payloads)
+
+
+def front_csv(result: ParetoResult, names: tuple[str, ...]) -> str:
+    """One row a design of the front: its variables, then its objectives."""
+    header = [*names, *(name for name, _ in result.objectives)]
+    rows = [",".join(header)]
+    for p in result.front:
+        rows.append(",".join(repr(float(v)) for v in [*(p.variables[n] for n in names), *(p.objectives[o] for o, _ in result.objectives)]))
+    return "\n".join(rows) + "\n"
+
+
+def front_png(result: ParetoResult) -> bytes:
+    """The front in the first two objectives (the third, if any, as colour)."""
+    from ..workspace.plot import _pyplot, figure_png
+
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(5.6, 4.2), dpi=120)
+    (a, sa), (b, sb) = result.objectives[:2]
+    xs = [p.objectives[a] for p in result.front]
+    ys = [p.objectives[b] for p in result.front]
+    if len(result.objectives) == 3:
+        c = result.objectives[2][0]
+        art = ax.scatter(xs, ys, c=[p.objectives[c] for p in result.front], cmap="viridis", s=14)
+        fig.colorbar(art, ax=ax, label=f"{c} [{MAP_INDICES[c].unit}]")
+    else:
+        ax.plot(xs, ys, "o", color="#1f5fa8", markersize=4)
+    ax.set_xlabel(f"worst {a} [{MAP_INDICES[a].unit}] ({'maximised' if sa == 'max' else 'minimised'})")
+    ax.set_ylabel(f"worst {b} [{MAP_INDICES[b].unit}] ({'maximised' if sb == 'max' else 'minimised'})")
+    ax.grid(True, linewidth=0.3)
+    ax.set_title(f"Pareto front: {len(result.front)} designs, {result.evaluations} candidates", fontsize=8)
+    fig.tight_layout()
+    return figure_png(plt, fig)
