@@ -337,3 +337,69 @@ def test_the_precision_hexapod_of_docs_design_md_ends_as_the_page_says():
     # (ftol 1e-8 on the scaled objective) leaves the last digits free
     assert result.objective == pytest.approx(1.19402e7, rel=1e-4)
     assert result.variables["platform_beta0"] == pytest.approx(107.699, abs=0.05)
+
+
+@pytest.mark.slow  # a Dask cluster and two NSGA-II runs
+def test_a_pareto_run_on_dask_gives_the_local_front():
+    pytest.importorskip("pymoo")
+    require = pytest.importorskip("distributed")
+    local = design(PARETO)
+    with require.LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster:
+        remote = design(PARETO, scheduler=cluster.scheduler_address)
+    assert [p.variables for p in remote.front] == [p.variables for p in local.front]
+    assert [p.objectives for p in remote.front] == [p.objectives for p in local.front]  # the same candidates, the same numbers
+
+
+def test_a_scheduler_with_one_objective_is_refused_in_one_line(tmp_path, capsys):
+    path = tmp_path / "spec.toml"
+    path.write_text(_toml(PROBLEM), encoding="utf-8")
+    assert main(["design", str(path), "--scheduler", "tcp://127.0.0.1:1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--scheduler evaluates a Pareto spec's populations on Dask" in err[0]
+
+
+EIGEN = {
+    "template": "stewart_gough",
+    "args": {"limb_types": SPS, "min_length": 0.05, "max_length": 1.0},
+    "variables": {"height": [0.05, 0.3], "platform_radius": [0.08, 0.2]},
+    "workspace": {"poses": "home"},
+    "objective": {"maximize": "min_translational_stiffness"},
+}
+"""The sideways and the vertical stiffness meet at the optimum: two eigenvalues of K_tt cross there."""
+
+
+@pytest.mark.slow  # ~25 candidates, then a grid of the test's own stiffness
+def test_an_eigenvalue_objective_converges_where_two_eigenvalues_cross():
+    result = design(EIGEN)
+    assert result.optimal, result.status
+    assert result.evaluations <= 60  # sorted eigenvalues differenced across the crossing took 462 (docs/design.md)
+    spec = read_spec(EIGEN)
+    probe = CandidateCache(spec).candidate({"height": 0.2, "platform_radius": 0.1}).mechanism.batch_geometry
+    base, local = np.asarray(probe.base_points), np.asarray(probe.platform_points)
+
+    def grid_best(heights: np.ndarray, radii: np.ndarray) -> tuple[float, float, float]:
+        return max(
+            (np.linalg.eigvalsh(own_stiffness(base, local * (r / 0.1), np.array([0, 0, h, 0, 0, 0]))[:3, :3])[0], h, r)
+            for h in heights
+            for r in radii
+        )
+
+    coarse = grid_best(np.linspace(0.05, 0.3, 101), np.linspace(0.08, 0.2, 61))
+    fine = grid_best(np.linspace(coarse[1] - 0.005, coarse[1] + 0.005, 101), np.linspace(coarse[2] - 0.004, coarse[2] + 0.004, 41))
+    assert result.objective >= fine[0] * (1 - 1e-9)  # no grid point does better
+    assert result.objective <= fine[0] * (1 + 1e-4)  # and the fine grid comes within its spacing
+    k = np.linalg.eigvalsh(CandidateCache(spec).candidate(result.variables).mechanism.home().stiffness_matrix[:3, :3])
+    assert k[0] == pytest.approx(k[2], rel=1e-3)  # at the optimum the smallest eigenvalue is a crossing (here all three meet)
+
+
+def test_eigenvalue_derivatives_along_eigenvectors_agree_with_central_differences_away_from_a_crossing():
+    spec = read_spec(EIGEN)
+    problem = Problem(spec, CandidateCache(spec))
+    u = np.array([0.6, 0.3])  # height 0.2 m: the sideways stiffness well below the vertical
+    forward = problem.jacobians(u)[0]
+    central = np.zeros_like(forward)
+    for j in range(2):
+        step = np.zeros(2)
+        step[j] = 1e-5
+        central[:, j] = (problem.samples(u + step) - problem.samples(u - step)) / 2e-5
+    assert np.abs(forward - central).max() < 100 * STEP * np.abs(central).max()

@@ -27,7 +27,10 @@ __all__ = ["DesignResult", "DesignSpec", "ParetoResult", "design", "read_spec"]
 
 
 def design(
-    spec: DesignSpec | str | Path | Mapping[str, Any], seed: int | None = None, progress: Callable[[int], None] | None = None
+    spec: DesignSpec | str | Path | Mapping[str, Any],
+    seed: int | None = None,
+    progress: Callable[[int], None] | None = None,
+    scheduler: str | None = None,
 ) -> DesignResult | ParetoResult:
     """Search the spec's variables for the best worst case of its objective under its constraints.
 
@@ -37,9 +40,12 @@ def design(
         spec: a :class:`DesignSpec`, a TOML file's path or a mapping of its keys.
         seed: overrides the spec's ``[optimizer] seed`` (the random starts).
         progress: called with the number of candidates evaluated so far.
+        scheduler: a Dask scheduler's address: a Pareto spec's populations are evaluated there.
 
     Raises:
-        InvalidInputError: a bad spec, or a first start that is not a mechanism (its one line).
+        InvalidInputError: a bad spec, a first start that is not a mechanism (its one line),
+            or a scheduler with a single objective (its search evaluates locally).
+        ClusterError: the scheduler cannot be reached.
 
     """
     chosen = spec if isinstance(spec, DesignSpec) else read_spec(spec, seed)
@@ -48,7 +54,12 @@ def design(
 
         chosen = replace(chosen, seed=seed)
     if chosen.pareto:
-        return pareto_front(chosen, progress)
+        return pareto_front(chosen, progress, scheduler)
+    if scheduler is not None:
+        raise InvalidInputError(
+            "--scheduler evaluates a Pareto spec's populations on Dask; a single objective's gradient search runs here "
+            "(its candidates come one or two at a time)"
+        )
     cache = CandidateCache(chosen)
     problem = Problem(chosen, cache, progress)
     points = starts(chosen, problem)

@@ -35,6 +35,9 @@ BOUND_TOLERANCE = 1e-7
 """A bound counts as met within this fraction of its size (the optimiser's constraint tolerance)."""
 
 FAILED_MARGIN = -1.0
+
+EIGENVALUE_BLOCKS = {"min_translational_stiffness": slice(0, 3), "min_rotational_stiffness": slice(3, 6)}
+"""The indices that are a block's eigenvalues (their columns, ascending), and the block of K."""
 """The margin of every constraint of a candidate that is not a mechanism (a scaled violation)."""
 
 
@@ -68,6 +71,9 @@ class Evaluation:
         bounds: every constraint bound's worst case (the spec's, then strokes and cones).
         margins: the scaled margins the optimiser keeps >= 0 (every pose, every column).
         unreachable: why a workspace pose is unreachable or singular with every limit on, or None.
+        blocks: for an objective that is a block's smallest eigenvalue, that block of K at every
+            pose (N x 3 x 3 [SI]), so that the search differentiates each eigenvalue along its
+            own eigenvector (:meth:`.optimize.Problem.jacobians`); else None.
 
     """
 
@@ -78,6 +84,7 @@ class Evaluation:
     bounds: tuple[Bound, ...] = ()
     margins: Array = field(default_factory=lambda: np.zeros(0))
     unreachable: str | None = None
+    blocks: Array | None = None
 
     @property
     def failure(self) -> str | None:
@@ -137,6 +144,11 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
         )
     _stroke_margins(candidate, poses, spec, bounds, margins, memo)
     _cone_margins(candidate, poses, spec, bounds, margins, memo)
+    blocks = None
+    if name in EIGENVALUE_BLOCKS:
+        k = np.asarray(analyze_many(candidate.relaxed, poses, spec.wrench, stiffness=True).stiffness_matrix)
+        part = EIGENVALUE_BLOCKS[name]
+        blocks = k[:, part, part]
     return Evaluation(
         candidate,
         objective,
@@ -145,6 +157,7 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
         tuple(bounds),
         np.concatenate(margins) if margins else np.zeros(0),
         _unreachable(candidate, poses, spec),
+        blocks,
     )
 
 

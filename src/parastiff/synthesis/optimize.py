@@ -9,7 +9,10 @@ worst case recomputed at the returned variables, not tau.
 
 Gradients are forward differences through the candidates (:data:`STEP` of each range: a
 new template rendering per variable), every pose and margin at once; they agree with
-central differences to ~1e-6 (tests/test_design.py). Starts: the spec's [initial] (or the
+central differences to ~1e-6 (tests/test_design.py). An objective of a block's eigenvalues
+is differenced along each eigenvector of the base point (d lambda = v^T dK v), so that two
+eigenvalues crossing at the optimum (a translational stiffness made isotropic) leave each
+column's derivative its own instead of a kink the sorted values would straddle. Starts: the spec's [initial] (or the
 middle of the ranges), then points drawn from a generator seeded with the spec's seed.
 """
 
@@ -95,14 +98,28 @@ class Problem:
         return e.margins
 
     def jacobians(self, u: Array) -> tuple[Array, Array]:
-        """Forward differences of :meth:`samples` and :meth:`margins` at ``u`` (N x n, M x n)."""
+        """Forward differences of :meth:`samples` and :meth:`margins` at ``u`` (N x n, M x n).
+
+        An objective of eigenvalues is differenced along its eigenvectors at ``u``:
+        d lambda_k = v_k^T dK v_k, which stays the derivative of each eigenvalue where two
+        cross (sorting them would swap the columns between the two evaluations).
+        """
         s0, m0 = self.samples(u), self.margins(u)
         js, jm = np.zeros((s0.size, u.size)), np.zeros((m0.size, u.size))
+        base = self.at(u).blocks
+        if base is not None and not np.isfinite(base).all():
+            base = None
+        vectors = None if base is None else np.linalg.eigh(base)[1]
         for j in range(u.size):
             h = STEP if u[j] + STEP <= 1.0 else -STEP
             moved = u.copy()
             moved[j] += h
-            js[:, j] = (self.samples(moved) - s0) / h
+            blocks = self.at(moved).blocks
+            if vectors is not None and blocks is not None and base is not None and np.isfinite(blocks).all():
+                change = np.einsum("nik,nij,njk->nk", vectors, blocks - base, vectors)  # v_k^T dK v_k
+                js[:, j] = change.ravel() / (h * self.scale)
+            else:
+                js[:, j] = (self.samples(moved) - s0) / h
             jm[:, j] = (self.margins(moved) - m0) / h
         return js, jm
 

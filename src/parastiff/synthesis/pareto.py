@@ -7,7 +7,8 @@ value over the poses). A candidate's constraint is the smallest of its scaled ma
 reachable with every limit on; NSGA-II ranks infeasible candidates after feasible ones
 (pymoo's constraint domination). The front reported is the non-dominated feasible set of
 the last population, with every objective recomputed in its index's unit. The run is
-reproducible: pymoo's generator is seeded with the spec's seed.
+reproducible: pymoo's generator is seeded with the spec's seed, and on a Dask cluster
+(``--scheduler``) each generation's candidates are tasks gathered in the population's order.
 """
 
 from __future__ import annotations
@@ -90,11 +91,20 @@ def objective_values(spec: DesignSpec, cache: CandidateCache, values: dict[str, 
     return worsts, violation, e.failure
 
 
-def pareto_front(spec: DesignSpec, progress: Callable[[int], None] | None = None) -> ParetoResult:
-    """NSGA-II over the spec's variables (module docstring).
+def remote_objectives(spec: DesignSpec, values: dict[str, float]) -> tuple[Array, float, str | None]:
+    """:func:`objective_values` of one candidate with a cache of its own: a task a Dask worker runs."""
+    return objective_values(spec, CandidateCache(spec, size=1), values)
+
+
+def pareto_front(spec: DesignSpec, progress: Callable[[int], None] | None = None, scheduler: str | None = None) -> ParetoResult:
+    """NSGA-II over the spec's variables (module docstring); each generation's candidates on Dask when ``scheduler`` is given.
+
+    On Dask every candidate is a task (:func:`remote_objectives`: the worker renders and
+    evaluates it), gathered in the population's order, so the front is the local run's.
 
     Raises:
-        OptionalDependencyError: pymoo is not installed (``pip install parastiff[pareto]``).
+        OptionalDependencyError: pymoo (``pip install parastiff[pareto]``) or dask.distributed is not installed.
+        ClusterError: the scheduler cannot be reached.
 
     """
     try:
@@ -116,15 +126,30 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int], None] | None = None
 
         def _evaluate(self, x: Array, out: dict[str, Any], *args: Any, **kwargs: Any) -> None:
             f, g = np.empty((x.shape[0], len(spec.pareto))), np.empty((x.shape[0], 1))
-            for row, point in enumerate(x):
-                worsts, violation, _ = objective_values(spec, cache, values_of(point))
+            points = [values_of(point) for point in x]
+            if client is None:
+                outcomes = [objective_values(spec, cache, v) for v in points]
+            else:
+                outcomes = client.gather(client.map(remote_objectives, [spec] * len(points), points, pure=False))
+                counted[0] += len(points)
+            for row, (worsts, violation, _) in enumerate(outcomes):
                 f[row] = np.where(np.isfinite(worsts), -senses * worsts, FAILED)  # pymoo minimises
                 g[row, 0] = violation
             out["F"], out["G"] = f, g
             if progress is not None:
-                progress(cache.renders)
+                progress(cache.renders + counted[0])
 
-    result = minimize(Designs(), NSGA2(pop_size=spec.population), ("n_gen", spec.generations), seed=spec.seed, verbose=False)
+    counted = [0]
+    client = None
+    if scheduler is not None:
+        from ..workspace.distributed import connect
+
+        client = connect(scheduler)
+    try:
+        result = minimize(Designs(), NSGA2(pop_size=spec.population), ("n_gen", spec.generations), seed=spec.seed, verbose=False)
+    finally:
+        if client is not None:
+            client.close()
     points: list[ParetoPoint] = []
     xs = np.atleast_2d(result.X) if result.X is not None else np.zeros((0, len(spec.names)))
     for x in xs:
@@ -134,7 +159,7 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int], None] | None = None
     points.sort(key=lambda p: p.objectives[spec.pareto[0]])
     objectives = tuple((name, MAP_INDICES[name].best) for name in spec.pareto)
     status = "pareto" if points else "infeasible: no candidate of the last population keeps every bound"
-    return ParetoResult(status, objectives, tuple(points), cache.renders, spec.generations, spec.population)
+    return ParetoResult(status, objectives, tuple(points), cache.renders + counted[0], spec.generations, spec.population)
 
 
 def write_front(folder: Path, result: ParetoResult, names: tuple[str, ...]) -> list[Path]:

@@ -22,6 +22,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print status, variables, objective, constraints, evaluations and initial as JSON")
     p.add_argument("-o", "--out", default=None, metavar="DIR", help="write design.toml, the URDF, report.md and convergence.png into DIR")
     p.add_argument("--seed", type=int, default=None, help="seed of the random starts (overrides [optimizer] seed)")
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDR",
+        help="a Dask scheduler (tcp://host:8786): a Pareto spec's populations are evaluated there",
+    )
     p.set_defaults(handler=run)
 
 
@@ -36,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
         if not args.json and sys.stderr.isatty():
             print(f"\rcandidates evaluated: {count}", end="", file=sys.stderr, flush=True)
 
-    result = design(spec, progress=progress)
+    result = design(spec, progress=progress, scheduler=args.scheduler)
     if not args.json and sys.stderr.isatty():
         print(file=sys.stderr)
     if isinstance(result, ParetoResult):
