@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 
 from ..batch import analyze_many
 from ..batch.kernels.status import NAMES, OK
-from ..workspace.map_indices import MAP_INDICES, MapLoad
+from ..workspace.map_indices import MAP_INDICES, MapLoad, stiffness_stack
 from .candidates import Candidate
 from .spec import Constraint, DesignSpec
 
@@ -98,20 +98,28 @@ class Evaluation:
         return self.unreachable
 
 
-def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpec, memo: dict[str, Array] | None = None) -> Array:
+@dataclass
+class Memo:
+    """What one evaluation computes once: every index's values, and what several indices share (K, :attr:`MapLoad.shared`)."""
+
+    values: dict[str, Array] = field(default_factory=dict)
+    shared: dict[str, object] = field(default_factory=dict)
+
+
+def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpec, memo: Memo | None = None) -> Array:
     """An index at every pose on the candidate's relaxed record: N x m values (m = 1 for a one-column index).
 
     ``memo`` keeps the values of one evaluation (an index bounded twice is evaluated once).
     """
-    if memo is not None and index in memo:
-        return memo[index]
+    if memo is not None and index in memo.values:
+        return memo.values[index]
     assert candidate.mechanism is not None
-    load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed)
+    load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed, None if memo is None else memo.shared)
     values, _ = MAP_INDICES[index].evaluate(candidate.mechanism, poses, load)
     values = np.asarray(values, dtype=np.float64)
     out = values[:, None] if values.ndim == 1 else values
     if memo is not None:
-        memo[index] = out
+        memo.values[index] = out
     return out
 
 
@@ -132,7 +140,7 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
         return Evaluation(candidate, float("nan"), -1, np.full(n_poses * columns, np.nan))
     poses = candidate.poses(spec.offsets)
     name, sense = spec.objective
-    memo: dict[str, Array] = {}
+    memo = Memo()
     values = index_values(candidate, name, poses, spec, memo)
     objective, pose = worst(values, sense)
     samples = values.ravel()
@@ -146,7 +154,7 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
     _cone_margins(candidate, poses, spec, bounds, margins, memo)
     blocks = None
     if name in EIGENVALUE_BLOCKS:
-        k = np.asarray(analyze_many(candidate.relaxed, poses, spec.wrench, stiffness=True).stiffness_matrix)
+        k, _ = stiffness_stack(candidate.relaxed, poses, MapLoad(spec.wrench, None, spec.payload, candidate.relaxed, memo.shared))
         part = EIGENVALUE_BLOCKS[name]
         blocks = k[:, part, part]
     return Evaluation(
@@ -172,9 +180,7 @@ def _bound_margins(c: Constraint, values: Array, scale: float | None, bounds: li
         margins.append(np.nan_to_num(margin.ravel() / size, nan=FAILED_MARGIN))
 
 
-def _stroke_margins(
-    candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: dict[str, Array]
-) -> None:
+def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: Memo) -> None:
     mech = candidate.mechanism
     assert mech is not None
     record = mech.batch_geometry
@@ -191,9 +197,7 @@ def _stroke_margins(
         margins.append(margin.ravel())
 
 
-def _cone_margins(
-    candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: dict[str, Array]
-) -> None:
+def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: Memo) -> None:
     mech = candidate.mechanism
     assert mech is not None
     ranges = mech.batch_geometry.joint_ranges

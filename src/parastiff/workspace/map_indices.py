@@ -67,6 +67,9 @@ class MapLoad:
     gravity: object = None
     payload: Payload | None = None
     geometry: BatchGeometry | None = None
+    shared: dict[str, object] | None = None
+    """Results several indices of one evaluation read (K of every pose, the legs' lines), kept
+    here between them when given (a design evaluates a dozen indices on the same poses)."""
 
 
 @dataclass(frozen=True)
@@ -105,18 +108,15 @@ def _stiffness_index(reduce: Callable[[Array, float], Array]) -> Callable[[Mecha
     """An index of K per pose: ``reduce(K stack, characteristic length)`` over the poses whose K exists."""
 
     def evaluate(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-        from ..batch import analyze_many
-
         record = _record(mech, load)
-        res = analyze_many(record, poses, load.wrench, stiffness=True)
-        k = np.asarray(res.stiffness_matrix)
+        k, status = stiffness_stack(record, poses, load)
         ok = np.isfinite(k).all(axis=(1, 2))
         if not ok.any():
-            return np.full(k.shape[0], np.nan), np.asarray(res.status)
+            return np.full(k.shape[0], np.nan), status
         good = reduce(k[ok], record.characteristic_length)
         values = np.full((k.shape[0], *good.shape[1:]), np.nan)
         values[ok] = good
-        return values, np.asarray(res.status)
+        return values, status
 
     return evaluate
 
@@ -124,6 +124,20 @@ def _stiffness_index(reduce: Callable[[Array, float], Array]) -> Callable[[Mecha
 def _eigenvalues(blocks: Array) -> Array:
     """The eigenvalues of every 3 x 3 block (N x 3, ascending); the index is the smallest (its worst column)."""
     return np.asarray(np.linalg.eigvalsh(blocks), dtype=np.float64)
+
+
+def stiffness_stack(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
+    """K of every pose (N x 6 x 6 [SI], NaN where the batch gives none) and the statuses, once per ``load.shared``."""
+    from ..batch import analyze_many
+
+    key = "stiffness"
+    if load.shared is not None and key in load.shared:
+        return load.shared[key]  # type: ignore[return-value]
+    res = analyze_many(record, poses, load.wrench, stiffness=True)
+    out = (np.asarray(res.stiffness_matrix), np.asarray(res.status))
+    if load.shared is not None:
+        load.shared[key] = out
+    return out
 
 
 def _directional(j: int) -> Callable[[Array, float], Array]:
