@@ -8,7 +8,7 @@ checks).
 
 from __future__ import annotations
 
-from . import analyze, build, check, curve, design, import_, info, inspect, map, models, modes, sweep, validate, view
+from . import analyze, build, check, curve, design, frf, import_, info, inspect, map, models, modes, sweep, validate, view
 
 
 def version() -> str:
@@ -18,4 +18,4 @@ def version() -> str:
     return __version__
 
 
-MODULES = [analyze, info, check, import_, build, models, modes, map, curve, sweep, design, view, inspect, validate]
+MODULES = [analyze, info, check, import_, build, models, modes, frf, map, curve, sweep, design, view, inspect, validate]

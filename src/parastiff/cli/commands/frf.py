@@ -1,0 +1,75 @@
+"""``parastiff frf``: the 6 x 6 compliance FRF about the reference point, G(w) = (K - w^2 M + j w C)^-1."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from ...errors import InvalidInputError
+from ..parsing import parse_payload, parse_pose, parse_vector
+from .common import add_model_argument, configuration_at, load_model
+
+MAX_FREQUENCIES = 100_000
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    """Register the subcommand."""
+    p = sub.add_parser("frf", help="compliance frequency response G(w) = (K - w^2 M + j w C)^-1 at a pose: JSON, CSV and Bode plots")
+    add_model_argument(p)
+    p.add_argument("--pose", default=None, help="x,y,z,roll,pitch,yaw [m, rad] (default: home)")
+    p.add_argument("--damping", default="0", help="every leg's axial damping [N s/m], one number or one a leg (default 0: undamped)")
+    p.add_argument("--freq", default="1:1000:200", help="F0:F1:N, N frequencies from F0 to F1 [Hz], logarithmic (default 1:1000:200)")
+    p.add_argument("--payload", default=None, help="m,cx,cy,cz[,Ixx,Iyy,Izz,Ixy,Ixz,Iyz]: a payload [kg; m; kg m^2] (its mass)")
+    p.add_argument("--json", action="store_true", help="print frequencies, compliance_re, compliance_im (N x 6 x 6, SI) and modes")
+    p.add_argument("--out", default=None, metavar="PREFIX", help="write PREFIX.csv (the diagonal) and PREFIX.png (Bode plots)")
+    p.set_defaults(handler=run)
+
+
+def parse_frequencies(text: str) -> tuple[float, float, int]:
+    """F0:F1:N -> (F0, F1, N)."""
+    parts = str(text).split(":")
+    if len(parts) != 3:
+        raise InvalidInputError(f"--freq must be F0:F1:N, e.g. 1:1000:200; got {str(text)[:80]!r}")
+    start, stop = (parse_vector(part, 1, "--freq")[0] for part in parts[:2])
+    try:
+        count = int(parts[2])
+    except ValueError:
+        raise InvalidInputError(f"--freq N must be a whole number, got {parts[2][:40]!r}") from None
+    if not 1 <= count <= MAX_FREQUENCIES:
+        raise InvalidInputError(f"--freq N must be from 1 to {MAX_FREQUENCIES}, got {count}")
+    return float(start), float(stop), count
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the subcommand."""
+    from ...modes.frf import frequency_response, log_frequencies
+
+    start, stop, count = parse_frequencies(args.freq)
+    frequencies = log_frequencies(start, stop, count)
+    parts = str(args.damping).split(",")
+    damping = parse_vector(args.damping, len(parts), "--damping")
+    payload = parse_payload(args.payload, needs_gravity=False)  # its mass only
+    pose = None if args.pose is None else parse_pose(args.pose)
+    mech = load_model(args)
+    cfg = configuration_at(mech, pose)
+    response = frequency_response(cfg, frequencies, damping[0] if len(parts) == 1 else damping, payload)
+    written = []
+    if args.out:
+        from ...workspace.frf_plot import save_frf
+
+        title = f"{mech.name}: compliance FRF about P, legs' damping {args.damping} N s/m"
+        written = save_frf(response, Path(args.out), title)
+    if args.json:
+        out = response.as_dict()
+        out["model"] = mech.name
+        out["files"] = [str(p) for p in written]
+        print(json.dumps(out, allow_nan=False))
+    else:
+        print(f"model: {mech.name}; {count} frequencies from {start:g} to {stop:g} Hz; legs' damping {args.damping} N s/m")
+        print("natural frequencies [Hz] and damping ratios:")
+        for f, z in zip(response.natural_frequencies, response.damping_ratios, strict=True):
+            print(f"  {f:12.6g}   zeta = {z:.4g}")
+        for path in written:
+            print(f"wrote {path}")
+    return 0

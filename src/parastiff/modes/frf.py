@@ -1,0 +1,149 @@
+"""The dynamic compliance of a configuration: G(w) = (K - w^2 M + j w C)^-1 about the platform reference point.
+
+K is the paper's stiffness (unloaded), M the platform's mass matrix on its legs
+(:mod:`.mass_matrix`, payload included), both about P in base axes, and C the legs' viscous
+damping on the same wrench systems as K: a leg of one wrench w_i (a line wrench, or a
+general leg's actuation wrench of a unit actuator force) with axial damping c_i [N s/m]
+along its actuator contributes C_i = c_i w_i w_i^T, as its stiffness contributes
+k_i w_i w_i^T. G maps a harmonic wrench F e^{j w t} (N; N m) at P to the platform's
+displacement (m; rad): its real part in phase, its imaginary part in quadrature.
+
+Modal figures: the undamped natural frequencies f_r = sqrt(eig(K, M)) / 2 pi (those of
+``parastiff modes``), and the damping ratios of the modal approximation,
+zeta_r = phi_r^T C phi_r / (2 w_r) with phi_r mass-normalised (exact when C is diagonal in
+the modes, as for proportional damping).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..errors import InvalidInputError
+from ..readonly import read_only
+from .mass_matrix import mass_matrix
+from .modal import frequencies_hz, generalized_modes
+
+if TYPE_CHECKING:
+    from ..kinematics.configuration import Configuration
+    from ..payload import Payload
+
+Matrix = NDArray[np.float64]
+Vector = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class FrequencyResponse:
+    """The compliance FRF of one configuration (SI, base axes, about P).
+
+    Attributes:
+        frequencies: f [Hz] (F).
+        compliance: G(2 pi f) (F x 6 x 6, complex) [m/N, rad/N, m/(N m), rad/(N m)].
+        natural_frequencies: the undamped f_r [Hz], ascending (6).
+        damping_ratios: zeta_r of the modal approximation (6).
+        stiffness, mass, damping: K, M, C (6 x 6).
+        leg_damping: every leg's c_i [N s/m].
+
+    """
+
+    frequencies: Vector
+    compliance: NDArray[np.complex128]
+    natural_frequencies: Vector
+    damping_ratios: Vector
+    stiffness: Matrix
+    mass: Matrix
+    damping: Matrix
+    leg_damping: Vector
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON of ``parastiff frf --json``: a stable interface."""
+        return {
+            "frequencies": self.frequencies.tolist(),
+            "compliance_re": self.compliance.real.tolist(),
+            "compliance_im": self.compliance.imag.tolist(),
+            "modes": {"frequencies": self.natural_frequencies.tolist(), "damping_ratios": self.damping_ratios.tolist()},
+            "leg_damping": self.leg_damping.tolist(),
+        }
+
+
+def damping_matrix(cfg: Configuration, leg_damping: ArrayLike) -> Matrix:
+    """C = sum_i c_i w_i w_i^T (6 x 6) for every leg's axial damping c_i [N s/m] (one number: every leg's).
+
+    Raises:
+        InvalidInputError: a negative or non-finite damping, a count that is not the legs', or a
+            leg that transmits several wrenches (its bending and torsion damping is not modelled).
+
+    """
+    n = len(cfg.mechanism.limbs)
+    c = (
+        np.broadcast_to(np.asarray(leg_damping, dtype=np.float64), (n,))
+        if np.ndim(leg_damping) == 0
+        else np.asarray(leg_damping, dtype=np.float64)
+    )
+    if c.shape != (n,) or not np.isfinite(c).all() or (c < 0.0).any():
+        raise InvalidInputError(
+            f"leg damping must be {n} finite numbers >= 0 [N s/m] (or one for every leg), got {np.asarray(leg_damping).ravel()[:8].tolist()}"
+        )
+    out = np.zeros((6, 6))
+    for limb_set in cfg.limb_sets:
+        if limb_set.wrench_systems.shape[2] != 1:
+            names = ", ".join(limb_set.names[:3])
+            raise InvalidInputError(
+                f"{cfg.mechanism.name}: legs {names} transmit several wrenches: their damping beyond the axial is not modelled"
+            )
+        w = limb_set.wrench_systems[:, :, 0]
+        out += (w.T * c[list(limb_set.indices)]) @ w
+    return 0.5 * (out + out.T)
+
+
+def frequency_response(
+    cfg: Configuration, frequencies: ArrayLike, leg_damping: ArrayLike = 0.0, payload: Payload | None = None, leg_inertia: bool = True
+) -> FrequencyResponse:
+    """G at ``frequencies`` [Hz] with every leg's axial damping ``leg_damping`` [N s/m] (module docstring).
+
+    ``leg_inertia=False`` takes the legs massless (M the platform's and the payload's alone).
+
+    Raises:
+        InvalidInputError: frequencies not finite and >= 0, or a bad damping (:func:`damping_matrix`).
+
+    """
+    f = np.asarray(frequencies, dtype=np.float64).ravel()
+    if f.size == 0 or not np.isfinite(f).all() or (f < 0.0).any():
+        raise InvalidInputError("frequencies must be finite numbers >= 0 [Hz]")
+    k = cfg.stiffness_matrix
+    m = mass_matrix(cfg, payload, leg_inertia).matrix
+    c = damping_matrix(cfg, leg_damping)
+    omega = 2.0 * np.pi * f
+    dynamic = k[None] - (omega**2)[:, None, None] * m[None] + 1j * omega[:, None, None] * c[None]
+    compliance = np.asarray(np.linalg.solve(dynamic, np.broadcast_to(np.eye(6, dtype=np.complex128), dynamic.shape)), dtype=np.complex128)
+    squared, shapes = generalized_modes(k, m)
+    natural = frequencies_hz(squared)
+    modal_c = np.einsum("ir,ij,jr->r", shapes, c, shapes)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratios = np.where(squared > 0.0, modal_c / (2.0 * np.sqrt(np.abs(squared))), np.nan)
+    n = len(cfg.mechanism.limbs)
+    damping_each = (
+        np.broadcast_to(np.asarray(leg_damping, dtype=np.float64), (n,))
+        if np.ndim(leg_damping) == 0
+        else np.asarray(leg_damping, dtype=np.float64)
+    )
+    return FrequencyResponse(
+        read_only(f),
+        compliance,
+        read_only(natural),
+        read_only(ratios),
+        read_only(k),
+        read_only(m),
+        read_only(c),
+        read_only(np.array(damping_each)),
+    )
+
+
+def log_frequencies(start: float, stop: float, count: int) -> Vector:
+    """``count`` frequencies from ``start`` to ``stop`` [Hz], logarithmically spaced (both > 0)."""
+    if not (np.isfinite(start) and np.isfinite(stop) and 0.0 < start <= stop) or count < 1:
+        raise InvalidInputError(f"--freq needs 0 < F0 <= F1 and N >= 1, got {start:g}:{stop:g}:{count}")
+    return np.geomspace(start, stop, count)

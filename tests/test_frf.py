@@ -1,0 +1,133 @@
+"""The compliance FRF G(w) = (K - w^2 M + j w C)^-1: closed forms, direct inversion, modal superposition, passivity."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+import parastiff
+from parastiff.cli.main import main
+from parastiff.modes.frf import frequency_response
+from parastiff.payload import Payload
+
+RELATIVE = 1e-10
+"""Both sides solve the same 6 x 6 complex systems in double precision from matrices that agree
+to rounding; away from the resonances K - w^2 M is conditioned to ~1e3, so 1e-10 leaves a margin."""
+
+YOUNG, DIAMETER = 2.1e11, 0.06  # the paper's Table 1 (paper_6sps)
+FREQUENCIES = np.geomspace(10.0, 5000.0, 60)
+PAYLOAD = Payload(20.0, np.array([0.0, 0.0, 0.05]))
+
+
+def own_line_matrices(cfg: parastiff.Configuration, damping: float) -> tuple[np.ndarray, np.ndarray]:
+    """K = sum E A / L $ $^T and C = sum c $ $^T of SPS legs (the paper's eq. 11 and its viscous twin), test's own numpy."""
+    p = np.asarray(cfg.reference_point)
+    k, c = np.zeros((6, 6)), np.zeros((6, 6))
+    for lk in cfg.limbs:
+        a, b = np.asarray(lk.base_point), np.asarray(lk.platform_point)
+        length = float(np.linalg.norm(b - a))
+        s = (b - a) / length
+        line = np.concatenate([s, np.cross(b - p, s)])
+        k += YOUNG * math.pi * DIAMETER**2 / 4 / length * np.outer(line, line)
+        c += damping * np.outer(line, line)
+    return k, c
+
+
+def own_rigid_mass(cfg: parastiff.Configuration, payload: Payload) -> np.ndarray:
+    """The platform body's and the payload's spatial inertia about P in base axes, from the model's inertial (massless legs)."""
+    mech = cfg.mechanism
+    model = mech.model
+    data = model.createData()
+    pin.forwardKinematics(model, data, np.asarray(cfg.q))
+    joint = model.frames[mech.platform_frame_id].parentJoint
+    body = model.inertias[joint]
+    placement = data.oMi[joint]
+    frame = data.oMi[joint] * model.frames[mech.platform_frame_id].placement
+    parts = [(body.mass, placement.act(body.lever), placement.rotation @ body.inertia @ placement.rotation.T)]
+    parts.append((payload.mass, frame.act(payload.centre_of_mass), frame.rotation @ payload.inertia @ frame.rotation.T))
+    p = np.asarray(cfg.reference_point)
+    m = np.zeros((6, 6))
+    for mass, centre, inertia in parts:
+        r = np.array(
+            [[0, -(centre - p)[2], (centre - p)[1]], [(centre - p)[2], 0, -(centre - p)[0]], [-(centre - p)[1], (centre - p)[0], 0]]
+        )
+        m[:3, :3] += mass * np.eye(3)
+        m[:3, 3:] += -mass * r
+        m[3:, :3] += mass * r
+        m[3:, 3:] += inertia + mass * r.T @ r
+    return m
+
+
+def test_direct_inversion_with_the_tests_own_k_c_and_rigid_m():
+    mech = parastiff.load("paper_6sps")
+    cfg = mech.at(mech.home_pose.as_vector() + [0.02, -0.01, 0.01, 0.05, -0.03, 0.1])
+    response = frequency_response(cfg, FREQUENCIES, 3000.0, PAYLOAD, leg_inertia=False)
+    k, c = own_line_matrices(cfg, 3000.0)
+    m = own_rigid_mass(cfg, PAYLOAD)
+    assert np.linalg.norm(response.mass - m) < 1e-12 * np.linalg.norm(m)
+    for f, g in zip(FREQUENCIES, response.compliance, strict=True):
+        w = 2 * math.pi * f
+        expected = np.linalg.inv(k - w**2 * m + 1j * w * c)
+        assert np.linalg.norm(g - expected) < RELATIVE * np.linalg.norm(expected)
+
+
+def test_proportional_damping_is_modal_superposition_and_its_ratios_are_exact():
+    """At home every leg of paper_6sps has the same E A / L, so C = (c / k) K: modes decouple exactly."""
+    mech = parastiff.load("paper_6sps")
+    cfg = mech.home()
+    c = 5000.0
+    response = frequency_response(cfg, FREQUENCIES, c, PAYLOAD)
+    modes = cfg.modes(payload=PAYLOAD)
+    omega = 2 * math.pi * np.asarray(modes.frequencies)
+    assert np.allclose(response.natural_frequencies, modes.frequencies, rtol=1e-12, atol=0)
+    shapes = np.asarray(modes.modal.mode_shapes).T  # columns phi_r, mass-normalised
+    length = float(np.linalg.norm(np.subtract(cfg.limbs[0].platform_point, cfg.limbs[0].base_point)))
+    beta = c / (YOUNG * math.pi * DIAMETER**2 / 4 / length)
+    assert np.allclose(response.damping_ratios, beta * omega / 2, rtol=1e-9, atol=0)
+    for f, g in zip(FREQUENCIES, response.compliance, strict=True):
+        w = 2 * math.pi * f
+        superposed = sum(np.outer(shapes[:, r], shapes[:, r]) / (omega[r] ** 2 - w**2 + 1j * w * beta * omega[r] ** 2) for r in range(6))
+        assert np.linalg.norm(g - superposed) < 1e-9 * np.linalg.norm(superposed)
+
+
+def test_the_vertical_axis_at_home_is_a_one_degree_of_freedom_system():
+    mech = parastiff.load("paper_6sps")
+    cfg = mech.home()
+    response = frequency_response(cfg, FREQUENCIES, 2000.0, PAYLOAD)
+    k, m, c = response.stiffness[2, 2], response.mass[2, 2], response.damping[2, 2]
+    for f, g in zip(FREQUENCIES, response.compliance, strict=True):
+        w = 2 * math.pi * f
+        assert g[2, 2] == pytest.approx(1.0 / (k - w**2 * m + 1j * w * c), rel=RELATIVE)
+        assert np.abs(np.delete(g[2], 2)).max() < 1e-9 * abs(g[2, 2])  # z couples to nothing at home (the hexagon's symmetry)
+
+
+def test_the_legs_do_no_negative_work_the_mobility_is_passive():
+    mech = parastiff.load("hexapod_6ups")
+    cfg = mech.at(mech.home_pose.as_vector() + [0.03, 0.02, -0.02, 0.1, 0.05, -0.2])
+    response = frequency_response(cfg, np.geomspace(1.0, 1e4, 400), [1000, 2000, 3000, 4000, 5000, 6000], PAYLOAD)
+    diagonal = np.diagonal(response.compliance, axis1=1, axis2=2)
+    # Re(j w G_jj) = -w Im(G_jj) >= 0: the power a harmonic force puts in is never negative
+    assert (-diagonal.imag >= -1e-15 * np.abs(diagonal)).all()
+    assert (response.damping_ratios > 0).all()
+
+
+def test_the_command_line_prints_the_stable_json_and_refuses_bad_frequencies(tmp_path, capsys):
+    assert main(["frf", "paper_6sps", "--damping", "2000", "--freq", "10:1000:7", "--json", "--out", str(tmp_path / "g")]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert np.array(out["compliance_re"]).shape == (7, 6, 6) and np.array(out["compliance_im"]).shape == (7, 6, 6)
+    assert out["frequencies"][0] == pytest.approx(10.0) and out["frequencies"][-1] == pytest.approx(1000.0)
+    modes = parastiff.load("paper_6sps").home().modes()
+    assert np.allclose(out["modes"]["frequencies"], modes.frequencies, rtol=1e-12)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["g.csv", "g.png"]
+    for args, message in (
+        (["--freq", "10:1"], "--freq must be F0:F1:N"),
+        (["--freq", "100:10:5"], "--freq needs 0 < F0 <= F1"),
+        (["--damping", "1,2"], "leg damping must be 6 finite numbers >= 0"),
+    ):
+        assert main(["frf", "paper_6sps", *args]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and message in err[0]
