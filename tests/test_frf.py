@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -11,6 +13,7 @@ import pytest
 
 import parastiff
 from parastiff.cli.main import main
+from parastiff.importing.load import load_mechanism_from_string
 from parastiff.modes.frf import frequency_response
 from parastiff.payload import Payload
 
@@ -131,3 +134,41 @@ def test_the_command_line_prints_the_stable_json_and_refuses_bad_frequencies(tmp
         assert main(["frf", "paper_6sps", *args]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and message in err[0]
+
+
+MODELS = Path(__file__).parents[1] / "models"
+INGRAM = Path(__file__).parent / "data" / "third_party" / "ingram_style_sdf"
+
+
+def test_the_models_damping_is_read_from_either_file_form_and_used_unless_overridden(tmp_path):
+    text = (MODELS / "paper_6sps.urdf").read_text(encoding="utf-8").replace("  </limb>", '    <damping axial="1.5 kNs/m"/>\n  </limb>')
+    mech = load_mechanism_from_string(text)
+    assert [limb.damping for limb in mech.limbs] == [1500.0] * 6
+    cfg = mech.home()
+    by_model = frequency_response(cfg, FREQUENCIES)
+    given = frequency_response(cfg, FREQUENCIES, 1500.0)
+    assert np.array_equal(by_model.compliance, given.compliance) and by_model.leg_damping.tolist() == [1500.0] * 6
+    assert not np.array_equal(frequency_response(cfg, FREQUENCIES, 0.0).compliance, given.compliance)
+    # the sidecar's key, and the normalised URDF keeps it
+    for name in ("six_ram_stand.sdf", "six_ram_stand.parastiff.toml", "SOURCE.md"):
+        (tmp_path / name).write_bytes((INGRAM / name).read_bytes())
+    sidecar = tmp_path / "six_ram_stand.parastiff.toml"
+    sidecar.write_text(
+        sidecar.read_text(encoding="utf-8").replace("diameter = 0.05\n", 'diameter = 0.05\ndamping = "250 Ns/m"\n'), encoding="utf-8"
+    )
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ingram = parastiff.load(tmp_path / "six_ram_stand.sdf")
+    assert [limb.damping for limb in ingram.limbs] == [250.0] * 6
+    assert main(["import", str(tmp_path / "six_ram_stand.sdf"), "-o", str(tmp_path / "normalised.urdf")]) == 0
+    assert [limb.damping for limb in parastiff.load(tmp_path / "normalised.urdf").limbs] == [250.0] * 6
+
+
+@pytest.mark.parametrize(
+    ("damping", "message"),
+    [('<damping axial="-3"/>', "must be a finite damping >= 0"), ('<damping axial="3" lateral="1"/>', "its one attribute axial")],
+)
+def test_a_bad_damping_is_refused_naming_the_element(damping, message):
+    text = (MODELS / "paper_6sps.urdf").read_text(encoding="utf-8").replace("  </limb>", f"    {damping}\n  </limb>", 1)
+    with pytest.raises(parastiff.ModelFormatError, match=message):
+        load_mechanism_from_string(text)

@@ -293,6 +293,8 @@ def extension_elements(extension: ModelExtension) -> list[Element]:
         if limb.actuator_stiffness is not None:
             el.set("actuator_stiffness", f"{limb.actuator_stiffness:.17g}")  # N m/rad
         el.extend(limb_elements(limb))
+        if limb.damping is not None:
+            SubElement(el, "damping", {"axial": f"{limb.damping:.17g}"})  # N s/m
         out.append(el)
     out.append(Element("platform", {"link": extension.platform.link, "xyz": _format(extension.platform.point)}))
     if extension.axis_tolerance is not None and math.isfinite(extension.axis_tolerance):

@@ -41,6 +41,7 @@ class Limb:
         base_cone, platform_cone: the joints' angular ranges [rad], or None.
         actuator: Pinocchio index of the actuated joint (:func:`actuated_joint`), or None.
         actuator_stiffness: a revolute actuator's stiffness [N m/rad], or None.
+        damping: the leg's axial viscous damping [N s/m] along its actuator, or None (undamped).
         rod_start_frame_id: for a leg driven by a revolute, the Pinocchio frame at the
             centre of the joint before its platform joint: its rod runs from there to B.
 
@@ -61,6 +62,7 @@ class Limb:
     actuator: int | None = None
     actuator_stiffness: float | None = None
     rod_start_frame_id: int | None = None
+    damping: float | None = None
 
     @property
     def general(self) -> bool:

@@ -331,6 +331,7 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         platform_cone=spec.platform_cone,
         actuator=actuator,
         actuator_stiffness=spec.actuator_stiffness,
+        damping=spec.damping,
     )
     return limb, (end_joint, end_local), rod_start
 

@@ -126,6 +126,19 @@ def cones(values: Mapping[str, Any], what: str = "") -> dict[str, float]:
     return {key: parse_quantity(values[key], "angle", f"{what}{key}") for key in CONE_KEYS if values.get(key) is not None}
 
 
+def leg_damping(value: Any, what: str) -> float:
+    """A leg's axial viscous damping [N s/m] (a number or e.g. ``"250 Ns/m"``), >= 0.
+
+    Raises:
+        InvalidInputError: not a finite damping >= 0.
+
+    """
+    damping = parse_quantity(value, "damping", what)
+    if not (math.isfinite(damping) and damping >= 0.0):
+        raise InvalidInputError(f"{what} must be a finite damping >= 0 [N s/m], got {quoted(value)}")
+    return damping
+
+
 ACTUATOR_KEYS = ("actuated", "actuator_stiffness")
 """A limb's actuated joint (by name) and a revolute actuator's stiffness [N m/rad], the same keys in both file forms."""
 

@@ -34,8 +34,9 @@ UNITS: dict[str, dict[str, float]] = {
         "Nmm/mrad": 1.0,
     },
     "angle": {"rad": 1.0, "mrad": 1e-3, "deg": math.pi / 180.0},
+    "damping": {"Ns/m": 1.0, "kNs/m": 1e3, "Ns/mm": 1e3, "Ns/um": 1e6},
 }
-"""Dimension -> unit (written without spaces, ``u`` for micro) -> its size in SI (N/m, Pa, m, m^2, m^4, N m/rad); a stress
+"""Dimension -> unit (written without spaces, ``u`` for micro) -> its size in SI (N/m, Pa, m, m^2, m^4, N m/rad, N s/m); a stress
 (yield strength) is written as a modulus is."""
 
 SI_UNIT = {dimension: next(iter(units)) for dimension, units in UNITS.items()}

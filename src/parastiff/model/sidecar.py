@@ -50,7 +50,18 @@ from typing import Any
 from ..errors import InvalidInputError, ModelFormatError
 from ..stiffness.legs import Component
 from ..validation import quoted
-from .limb_data import ACTUATOR_KEYS, COMPONENT_KINDS, CONE_KEYS, actuator, choose_form, component, components_leg, cones, direct_leg
+from .limb_data import (
+    ACTUATOR_KEYS,
+    COMPONENT_KINDS,
+    CONE_KEYS,
+    actuator,
+    choose_form,
+    component,
+    components_leg,
+    cones,
+    direct_leg,
+    leg_damping,
+)
 from .limits import AREA_RANGE, DIAMETER_RANGE, MAX_LENGTH, MODULUS_RANGE, STRENGTH_RANGE, check_toml_depth, read_model_text, shown_path
 from .quantities import parse_quantity
 from .spec import (
@@ -81,6 +92,7 @@ LIMB_KEYS = (
     "component",
     *CONE_KEYS,
     *ACTUATOR_KEYS,
+    "damping",
 )
 
 
@@ -224,6 +236,8 @@ def _limb(table: dict[str, Any], index: int, source: str) -> LimbSpec:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
         ranges: dict[str, Any] = {**cones(table), **actuator(table)}
+        if table.get("damping") is not None:
+            ranges["damping"] = leg_damping(table["damping"], "damping")
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:

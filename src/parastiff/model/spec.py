@@ -118,6 +118,8 @@ class LimbSpec:
             without one, a lone revolute at the base, a crank).
         actuator_stiffness: a revolute actuator's stiffness [N m/rad] (a crank's motor and
             gearbox), in series with the leg's rod through the transmission; None for a slide.
+        damping: the leg's axial viscous damping [N s/m] along its actuator (the dynamic
+            compliance's C, :mod:`parastiff.modes.frf`), or None (none given: undamped).
 
     """
 
@@ -133,6 +135,7 @@ class LimbSpec:
     platform_cone: float | None = None
     actuated: str | None = None
     actuator_stiffness: float | None = None
+    damping: float | None = None
 
     def __post_init__(self) -> None:
         for end in ("base_cone", "platform_cone"):

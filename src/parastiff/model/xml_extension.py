@@ -21,7 +21,7 @@ import defusedxml.ElementTree as SafeET
 from ..errors import InvalidInputError, ModelFormatError
 from ..stiffness.legs import Component, LegModel
 from ..validation import quoted
-from .limb_data import COMPONENT_KINDS, actuator, choose_form, component, components_leg, cones, direct_leg
+from .limb_data import COMPONENT_KINDS, actuator, choose_form, component, components_leg, cones, direct_leg, leg_damping
 from .limits import (
     AREA_RANGE,
     DIAMETER_RANGE,
@@ -253,6 +253,8 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
         raise ModelFormatError(
             f"{source}: {where}: unknown child element <{quoted(unknown[0], 40)[1:-1]}>; a limb holds {', '.join(f'<{t}>' for t in LIMB_CHILDREN)}"
         )
+    damping = _damping(el, source, where)
+    children = [child for child in children if child.tag != "damping"]
     material = section = None
     leg = None
     try:
@@ -265,7 +267,7 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
             XML_FORMS,
         )
         if form == "stiffness":
-            leg = _direct(el, source, where)
+            leg = _direct(el, children, source, where)
         elif form == "components":
             leg = components_leg([_component(child, where) for child in children])
         else:
@@ -274,6 +276,8 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
         ranges: dict[str, Any] = {**cones(el.attrib, "attribute "), **actuator(el.attrib, "attribute ")}
+        if damping is not None:
+            ranges["damping"] = damping
     except InvalidInputError as exc:
         raise ModelFormatError(f"{source}: {where}: {exc}") from exc
     try:
@@ -292,7 +296,7 @@ def _read_limb(el: Element, source: str) -> LimbSpec:
         raise ModelFormatError(f"{source}: {exc}") from exc
 
 
-LIMB_CHILDREN = ("material", "section", "stiffness", *COMPONENT_KINDS)
+LIMB_CHILDREN = ("material", "section", "stiffness", *COMPONENT_KINDS, "damping")
 """The child elements a ``<limb>`` may hold."""
 
 XML_FORMS = {
@@ -303,9 +307,22 @@ XML_FORMS = {
 """How the URDF extension writes each of a limb's three descriptions, for messages."""
 
 
-def _direct(el: Element, source: str, where: str) -> LegModel:
+def _damping(el: Element, source: str, where: str) -> float | None:
+    """The leg's axial damping of ``<damping axial="..."/>`` [N s/m], or None without one."""
+    elements = el.findall("damping")
+    if not elements:
+        return None
+    if len(elements) > 1 or set(elements[0].attrib) != {"axial"}:
+        raise ModelFormatError(f'{source}: {where}: a limb holds at most one <damping axial="..."/> [N s/m], its one attribute axial')
+    try:
+        return leg_damping(elements[0].get("axial"), "<damping> axial")
+    except InvalidInputError as exc:
+        raise ModelFormatError(f"{source}: {where}: {exc}") from exc
+
+
+def _direct(el: Element, children: list[Element], source: str, where: str) -> LegModel:
     elements = el.findall("stiffness")
-    if len(elements) > 1 or len(el) != 1:
+    if len(elements) > 1 or len(children) != 1:
         raise ModelFormatError(
             f'{source}: {where}: a limb given by its stiffness holds exactly one <stiffness axial="..."/> and nothing else'
         )

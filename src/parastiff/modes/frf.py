@@ -69,8 +69,13 @@ class FrequencyResponse:
         }
 
 
-def damping_matrix(cfg: Configuration, leg_damping: ArrayLike) -> Matrix:
-    """C = sum_i c_i w_i w_i^T (6 x 6) for every leg's axial damping c_i [N s/m] (one number: every leg's).
+def model_damping(cfg: Configuration) -> Vector:
+    """Every leg's axial damping as the model gives it [N s/m] (``<damping axial>``, a sidecar's ``damping``; 0 where none)."""
+    return np.array([0.0 if limb.damping is None else float(limb.damping) for limb in cfg.mechanism.limbs])
+
+
+def damping_matrix(cfg: Configuration, leg_damping: ArrayLike | None = None) -> Matrix:
+    """C = sum_i c_i w_i w_i^T (6 x 6) for every leg's axial damping c_i [N s/m] (one number: every leg's; None: the model's).
 
     Raises:
         InvalidInputError: a negative or non-finite damping, a count that is not the legs', or a
@@ -78,11 +83,7 @@ def damping_matrix(cfg: Configuration, leg_damping: ArrayLike) -> Matrix:
 
     """
     n = len(cfg.mechanism.limbs)
-    c = (
-        np.broadcast_to(np.asarray(leg_damping, dtype=np.float64), (n,))
-        if np.ndim(leg_damping) == 0
-        else np.asarray(leg_damping, dtype=np.float64)
-    )
+    c = _per_leg(cfg, leg_damping)
     if c.shape != (n,) or not np.isfinite(c).all() or (c < 0.0).any():
         raise InvalidInputError(
             f"leg damping must be {n} finite numbers >= 0 [N s/m] (or one for every leg), got {np.asarray(leg_damping).ravel()[:8].tolist()}"
@@ -99,10 +100,22 @@ def damping_matrix(cfg: Configuration, leg_damping: ArrayLike) -> Matrix:
     return 0.5 * (out + out.T)
 
 
+def _per_leg(cfg: Configuration, leg_damping: ArrayLike | None) -> Vector:
+    if leg_damping is None:
+        return model_damping(cfg)
+    n = len(cfg.mechanism.limbs)
+    value = np.asarray(leg_damping, dtype=np.float64)
+    return np.array(np.broadcast_to(value, (n,))) if value.ndim == 0 else value
+
+
 def frequency_response(
-    cfg: Configuration, frequencies: ArrayLike, leg_damping: ArrayLike = 0.0, payload: Payload | None = None, leg_inertia: bool = True
+    cfg: Configuration,
+    frequencies: ArrayLike,
+    leg_damping: ArrayLike | None = None,
+    payload: Payload | None = None,
+    leg_inertia: bool = True,
 ) -> FrequencyResponse:
-    """G at ``frequencies`` [Hz] with every leg's axial damping ``leg_damping`` [N s/m] (module docstring).
+    """G at ``frequencies`` [Hz] with every leg's axial damping ``leg_damping`` [N s/m] (None: the model's; module docstring).
 
     ``leg_inertia=False`` takes the legs massless (M the platform's and the payload's alone).
 
@@ -124,12 +137,7 @@ def frequency_response(
     modal_c = np.einsum("ir,ij,jr->r", shapes, c, shapes)
     with np.errstate(divide="ignore", invalid="ignore"):
         ratios = np.where(squared > 0.0, modal_c / (2.0 * np.sqrt(np.abs(squared))), np.nan)
-    n = len(cfg.mechanism.limbs)
-    damping_each = (
-        np.broadcast_to(np.asarray(leg_damping, dtype=np.float64), (n,))
-        if np.ndim(leg_damping) == 0
-        else np.asarray(leg_damping, dtype=np.float64)
-    )
+    damping_each = _per_leg(cfg, leg_damping)
     return FrequencyResponse(
         read_only(f),
         compliance,

@@ -18,7 +18,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("frf", help="compliance frequency response G(w) = (K - w^2 M + j w C)^-1 at a pose: JSON, CSV and Bode plots")
     add_model_argument(p)
     p.add_argument("--pose", default=None, help="x,y,z,roll,pitch,yaw [m, rad] (default: home)")
-    p.add_argument("--damping", default="0", help="every leg's axial damping [N s/m], one number or one a leg (default 0: undamped)")
+    p.add_argument(
+        "--damping",
+        default=None,
+        help="every leg's axial damping [N s/m], one number or one a leg (default: the model's, 0 where it gives none)",
+    )
     p.add_argument("--freq", default="1:1000:200", help="F0:F1:N, N frequencies from F0 to F1 [Hz], logarithmic (default 1:1000:200)")
     p.add_argument("--payload", default=None, help="m,cx,cy,cz[,Ixx,Iyy,Izz,Ixy,Ixz,Iyz]: a payload [kg; m; kg m^2] (its mass)")
     p.add_argument("--json", action="store_true", help="print frequencies, compliance_re, compliance_im (N x 6 x 6, SI) and modes")
@@ -47,18 +51,22 @@ def run(args: argparse.Namespace) -> int:
 
     start, stop, count = parse_frequencies(args.freq)
     frequencies = log_frequencies(start, stop, count)
-    parts = str(args.damping).split(",")
-    damping = parse_vector(args.damping, len(parts), "--damping")
+    damping = None
+    if args.damping is not None:
+        parts = str(args.damping).split(",")
+        values = parse_vector(args.damping, len(parts), "--damping")
+        damping = values[0] if len(parts) == 1 else values
     payload = parse_payload(args.payload, needs_gravity=False)  # its mass only
     pose = None if args.pose is None else parse_pose(args.pose)
     mech = load_model(args)
     cfg = configuration_at(mech, pose)
-    response = frequency_response(cfg, frequencies, damping[0] if len(parts) == 1 else damping, payload)
+    response = frequency_response(cfg, frequencies, damping, payload)
     written = []
     if args.out:
         from ...workspace.frf_plot import save_frf
 
-        title = f"{mech.name}: compliance FRF about P, legs' damping {args.damping} N s/m"
+        shown = ", ".join(f"{c:g}" for c in response.leg_damping)
+        title = f"{mech.name}: compliance FRF about P, legs' damping {shown} N s/m"
         written = save_frf(response, Path(args.out), title)
     if args.json:
         out = response.as_dict()
@@ -66,7 +74,8 @@ def run(args: argparse.Namespace) -> int:
         out["files"] = [str(p) for p in written]
         print(json.dumps(out, allow_nan=False))
     else:
-        print(f"model: {mech.name}; {count} frequencies from {start:g} to {stop:g} Hz; legs' damping {args.damping} N s/m")
+        shown = ", ".join(f"{c:g}" for c in response.leg_damping)
+        print(f"model: {mech.name}; {count} frequencies from {start:g} to {stop:g} Hz; legs' damping {shown} N s/m")
         print("natural frequencies [Hz] and damping ratios:")
         for f, z in zip(response.natural_frequencies, response.damping_ratios, strict=True):
             print(f"  {f:12.6g}   zeta = {z:.4g}")
