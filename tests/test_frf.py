@@ -172,3 +172,38 @@ def test_a_bad_damping_is_refused_naming_the_element(damping, message):
     text = (MODELS / "paper_6sps.urdf").read_text(encoding="utf-8").replace("  </limb>", f"    {damping}\n  </limb>", 1)
     with pytest.raises(parastiff.ModelFormatError, match=message):
         load_mechanism_from_string(text)
+
+
+def test_the_state_space_gives_the_plant_and_g_and_the_static_plant_is_each_legs_compliance(tmp_path):
+    from parastiff.modes.plant import actuator_plant, state_space
+
+    mech = parastiff.load("paper_6sps")
+    cfg = mech.at(mech.home_pose.as_vector() + [0.02, -0.01, 0.01, 0.05, -0.03, 0.1])
+    response = frequency_response(cfg, FREQUENCIES, 2500.0, PAYLOAD)
+    plant = actuator_plant(cfg, response)
+    system = state_space(cfg, response)
+    through = system.response(FREQUENCIES)
+    assert np.abs(through[:, :6, :6] - plant).max() < 1e-9 * np.abs(plant).max()
+    assert np.abs(through[:, 6:, 6:] - response.compliance).max() < 1e-9 * np.abs(response.compliance).max()
+    # at rest K = W diag(k) W^T with W square, so W^T K^-1 W = diag(1/k): every actuator sees its own leg alone
+    static = actuator_plant(cfg, frequency_response(cfg, [0.0], 2500.0, PAYLOAD))[0]
+    compliances = [float(limb_set.compliances[i, 0, 0]) for limb_set in cfg.limb_sets for i in range(len(limb_set.indices))]
+    assert np.allclose(static.real, np.diag(compliances), rtol=0, atol=1e-9 * max(compliances)) and np.abs(static.imag).max() == 0.0
+    saved = np.load(system.save(tmp_path / "ss.npz"))
+    assert saved["A"].shape == (12, 12) and saved["B"].shape == (12, 12) and saved["C"].shape == (12, 12)
+    assert list(saved["inputs"][:2]) == ["actuator_1", "actuator_2"] and list(saved["outputs"][-1:]) == ["rz"]
+
+
+def test_transmissibility_is_one_at_rest_and_the_vertical_axis_is_the_textbook_isolator():
+    from parastiff.modes.plant import transmissibility
+
+    mech = parastiff.load("paper_6sps")
+    cfg = mech.home()
+    low = frequency_response(cfg, [1e-3], 2000.0, PAYLOAD)
+    assert np.abs(transmissibility(low)[0] - np.eye(6)).max() < 1e-9
+    response = frequency_response(cfg, FREQUENCIES, 2000.0, PAYLOAD)
+    t = transmissibility(response)
+    k, m, c = response.stiffness[2, 2], response.mass[2, 2], response.damping[2, 2]
+    for f, row in zip(FREQUENCIES, t, strict=True):
+        w = 2 * math.pi * f
+        assert row[2, 2] == pytest.approx((k + 1j * w * c) / (k - w**2 * m + 1j * w * c), rel=RELATIVE)

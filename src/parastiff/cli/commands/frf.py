@@ -27,6 +27,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--payload", default=None, help="m,cx,cy,cz[,Ixx,Iyy,Izz,Ixy,Ixz,Iyz]: a payload [kg; m; kg m^2] (its mass)")
     p.add_argument("--json", action="store_true", help="print frequencies, compliance_re, compliance_im (N x 6 x 6, SI) and modes")
     p.add_argument("--out", default=None, metavar="PREFIX", help="write PREFIX.csv (the diagonal) and PREFIX.png (Bode plots)")
+    p.add_argument(
+        "--state-space",
+        default=None,
+        metavar="FILE",
+        help="write A, B, C, D (.npz): inputs the actuator forces then the wrench, outputs the leg stretches then the displacement",
+    )
     p.set_defaults(handler=run)
 
 
@@ -61,13 +67,17 @@ def run(args: argparse.Namespace) -> int:
     mech = load_model(args)
     cfg = configuration_at(mech, pose)
     response = frequency_response(cfg, frequencies, damping, payload)
-    written = []
+    written: list[Path] = []
     if args.out:
         from ...workspace.frf_plot import save_frf
 
         shown = ", ".join(f"{c:g}" for c in response.leg_damping)
         title = f"{mech.name}: compliance FRF about P, legs' damping {shown} N s/m"
         written = save_frf(response, Path(args.out), title)
+    if args.state_space:
+        from ...modes.plant import state_space
+
+        written.append(state_space(cfg, response).save(Path(args.state_space)))
     if args.json:
         out = response.as_dict()
         out["model"] = mech.name
