@@ -128,7 +128,8 @@ def test_the_command_line_prints_the_stable_json_and_refuses_bad_frequencies(tmp
     assert sorted(p.name for p in tmp_path.iterdir()) == ["g.csv", "g.png"]
     for args, message in (
         (["--freq", "10:1"], "--freq must be F0:F1:N"),
-        (["--freq", "100:10:5"], "--freq needs 0 < F0 <= F1"),
+        (["--freq", "100:10:5"], "--freq F1 must not be below F0"),
+        (["--freq", "0:10:5"], "--freq needs 0 < F0 <= F1"),
         (["--damping", "1,2"], "leg damping must be 6 finite numbers >= 0"),
     ):
         assert main(["frf", "paper_6sps", *args]) == 2

@@ -122,6 +122,27 @@ def check_count(value: int, what: str, minimum: int, maximum: int) -> int:
     return value
 
 
+def parse_sampling(text: str, what: str, names: tuple[str, str, str], example: str, minimum: int, maximum: int) -> tuple[float, float, int]:
+    """``START:STOP:COUNT`` of option ``what`` (its parts called ``names`` in messages) -> (start, stop, count).
+
+    The count is a whole number from ``minimum`` to ``maximum`` and STOP is not below START.
+    """
+    first, last, number = names
+    parts = str(text).split(":")
+    if len(parts) != 3:
+        raise InvalidInputError(f"{what} must be {first}:{last}:{number}, e.g. {example}; got {str(text)[:80]!r}")
+    start, stop = (parse_vector(part, 1, what)[0] for part in parts[:2])
+    try:
+        count = int(parts[2])
+    except ValueError:
+        raise InvalidInputError(f"{what} {number} must be a whole number, got {parts[2][:40]!r}") from None
+    if not minimum <= count <= maximum:
+        raise InvalidInputError(f"{what} {number} must be from {minimum} to {maximum}, got {count}")
+    if stop < start:
+        raise InvalidInputError(f"{what} {last} must not be below {first}, got {start:g}:{stop:g}")
+    return float(start), float(stop), count
+
+
 def parse_gravity(text: str | None) -> NDArray[np.float64] | bool | None:
     """``--gravity``'s value: None when not given, True when given alone (9.81 m/s^2 along -z), else the vector [m/s^2]."""
     if text is None:

@@ -170,22 +170,19 @@ class GeneralLegs:
         if given is None:
             theta, _, reached = crank_angles(legs.legs, balls, JOINT_TOLERANCE)
             _refuse_unreached(reached, legs.legs.names, "its crank")
-        else:
-            theta = legs.rest.copy()
-        for _ in range(CRANK_ITERATIONS):
+            for _ in range(CRANK_ITERATIONS):
+                s, ds, dds, n, length, t, h_rod = _crank_state(theta, balls, c, along, v_perp, w, rest_length, k_rod)
+                curvature = k_theta + np.einsum("ki,kij,kj->k", ds, h_rod, ds) - t * (n * dds).sum(axis=1)
+                if (curvature <= 0.0).any():
+                    names = [legs.legs.names[i] for i in np.flatnonzero(curvature <= 0.0)]
+                    raise EquilibriumError(f"the crank of leg {names[0]} turns unstable under its rod's pull (no equilibrium of the crank)")
+                step = -(k_theta * (theta - legs.rest) - t * (n * ds).sum(axis=1)) / curvature
+                theta = theta + step
+                if np.abs(step).max() <= CRANK_STEP_TOLERANCE:
+                    break
             s, ds, dds, n, length, t, h_rod = _crank_state(theta, balls, c, along, v_perp, w, rest_length, k_rod)
-            curvature = k_theta + np.einsum("ki,kij,kj->k", ds, h_rod, ds) - t * (n * dds).sum(axis=1)
-            if given is not None:
-                break
-            if (curvature <= 0.0).any():
-                names = [legs.legs.names[i] for i in np.flatnonzero(curvature <= 0.0)]
-                raise EquilibriumError(f"the crank of leg {names[0]} turns unstable under its rod's pull (no equilibrium of the crank)")
-            step = -(k_theta * (theta - legs.rest) - t * (n * ds).sum(axis=1)) / curvature
-            theta = theta + step
-            if np.abs(step).max() <= CRANK_STEP_TOLERANCE:
-                break
-        s, ds, dds, n, length, t, h_rod = _crank_state(theta, balls, c, along, v_perp, w, rest_length, k_rod)
-        if given is not None:
+        else:  # the commanded geometry, the forces given
+            s, ds, dds, n, length, _, _ = _crank_state(legs.rest, balls, c, along, v_perp, w, rest_length, k_rod)
             t = given
             h_rod = k_rod[:, None, None] * n[:, :, None] * n[:, None, :] + (t / length)[:, None, None] * (
                 np.eye(3)[None] - n[:, :, None] * n[:, None, :]

@@ -133,14 +133,17 @@ def worst(values: Array, kind: str) -> tuple[float, int]:
     return float(per_pose[row]), row
 
 
-def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.0) -> Evaluation:
-    """The objective, the bounds and the margins of ``candidate`` over the spec's workspace (module docstring)."""
+def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.0, memo: Memo | None = None) -> Evaluation:
+    """The objective, the bounds and the margins of ``candidate`` over the spec's workspace (module docstring).
+
+    ``memo`` receives every index's values (a caller that reads more of them reuses those).
+    """
     n_poses, columns = spec.offsets.shape[0], 1
     if candidate.mechanism is None or candidate.relaxed is None:
         return Evaluation(candidate, float("nan"), -1, np.full(n_poses * columns, np.nan))
     poses = candidate.poses(spec.offsets)
     name, sense = spec.objective
-    memo = Memo()
+    memo = Memo() if memo is None else memo
     values = index_values(candidate, name, poses, spec, memo)
     objective, pose = worst(values, sense)
     samples = values.ravel()

@@ -24,7 +24,7 @@ from numpy.typing import NDArray
 from ..errors import OptionalDependencyError
 from ..workspace.map_indices import MAP_INDICES
 from .candidates import CandidateCache
-from .evaluate import evaluate, index_values, worst
+from .evaluate import Memo, evaluate, index_values, worst
 from .spec import DesignSpec
 
 Array = NDArray[np.float64]
@@ -80,11 +80,12 @@ class ParetoResult:
 def objective_values(spec: DesignSpec, cache: CandidateCache, values: dict[str, float]) -> tuple[Array, float, str | None]:
     """(each objective's worst case in its unit, the constraint (<= 0 feasible), why infeasible) of one candidate."""
     candidate = cache.candidate(values)
-    e = evaluate(candidate, spec)
+    memo = Memo()
+    e = evaluate(candidate, spec, memo=memo)
     if candidate.mechanism is None:
         return np.full(len(spec.pareto), np.nan), 1.0, candidate.failure
     poses = candidate.poses(spec.offsets)
-    worsts = np.array([worst(index_values(candidate, name, poses, spec), MAP_INDICES[name].best)[0] for name in spec.pareto])
+    worsts = np.array([worst(index_values(candidate, name, poses, spec, memo), MAP_INDICES[name].best)[0] for name in spec.pareto])
     violation = -float(e.margins.min()) if e.margins.size else -1.0
     if e.unreachable is not None or not np.isfinite(worsts).all():
         violation = max(violation, 1.0)

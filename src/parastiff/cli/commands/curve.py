@@ -5,8 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ...errors import InvalidInputError
-from ..parsing import parse_gravity, parse_payload, parse_pose, parse_vector
+from ..parsing import parse_gravity, parse_payload, parse_pose, parse_sampling, parse_vector
 from .common import add_gravity_payload_arguments, add_model_argument, add_pose_wrench_arguments, configuration_at, load_model, print_json
 
 MAX_SAMPLES = 100_000
@@ -27,19 +26,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def parse_scale(text: str) -> tuple[float, float, int]:
     """START:STOP:COUNT -> (start, stop, count); count from 2 to 100000, start <= stop."""
-    parts = str(text).split(":")
-    if len(parts) != 3:
-        raise InvalidInputError(f"--scale must be START:STOP:COUNT, e.g. 0:10:50; got {str(text)[:80]!r}")
-    start, stop = (parse_vector(part, 1, "--scale")[0] for part in parts[:2])
-    try:
-        count = int(parts[2])
-    except ValueError:
-        raise InvalidInputError(f"--scale COUNT must be a whole number, got {parts[2][:40]!r}") from None
-    if not 2 <= count <= MAX_SAMPLES:
-        raise InvalidInputError(f"--scale COUNT must be from 2 to {MAX_SAMPLES}, got {count}")
-    if stop < start:
-        raise InvalidInputError(f"--scale STOP must not be below START, got {start:g}:{stop:g}")
-    return float(start), float(stop), count
+    return parse_sampling(text, "--scale", ("START", "STOP", "COUNT"), "0:10:50", 2, MAX_SAMPLES)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -6,8 +6,7 @@ import argparse
 import json
 from pathlib import Path
 
-from ...errors import InvalidInputError
-from ..parsing import parse_payload, parse_pose, parse_vector
+from ..parsing import parse_payload, parse_pose, parse_sampling, parse_vector
 from .common import add_model_argument, configuration_at, load_model
 
 MAX_FREQUENCIES = 100_000
@@ -37,18 +36,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def parse_frequencies(text: str) -> tuple[float, float, int]:
-    """F0:F1:N -> (F0, F1, N)."""
-    parts = str(text).split(":")
-    if len(parts) != 3:
-        raise InvalidInputError(f"--freq must be F0:F1:N, e.g. 1:1000:200; got {str(text)[:80]!r}")
-    start, stop = (parse_vector(part, 1, "--freq")[0] for part in parts[:2])
-    try:
-        count = int(parts[2])
-    except ValueError:
-        raise InvalidInputError(f"--freq N must be a whole number, got {parts[2][:40]!r}") from None
-    if not 1 <= count <= MAX_FREQUENCIES:
-        raise InvalidInputError(f"--freq N must be from 1 to {MAX_FREQUENCIES}, got {count}")
-    return float(start), float(stop), count
+    """F0:F1:N -> (F0, F1, N); N from 1 to 100000, F0 <= F1 (both > 0: :func:`~parastiff.modes.frf.log_frequencies`)."""
+    return parse_sampling(text, "--freq", ("F0", "F1", "N"), "1:1000:200", 1, MAX_FREQUENCIES)
 
 
 def run(args: argparse.Namespace) -> int:
