@@ -102,6 +102,11 @@ class _LimitedTreeBuilder:
 
     def start(self, tag: str, attrib: dict[str, str]) -> Element:
         self.depth += 1
+        if self.depth > MAX_XML_DEPTH or len(attrib) > MAX_ATTRIBUTES or any(len(v) > MAX_ATTRIBUTE_CHARS for v in attrib.values()):
+            self._refuse(tag, attrib)
+        return self.builder.start(tag, attrib)
+
+    def _refuse(self, tag: str, attrib: dict[str, str]) -> None:
         where = f"<{quoted(tag, 40)[1:-1]}>"
         if self.depth > MAX_XML_DEPTH:
             raise ModelFormatError(
@@ -117,7 +122,6 @@ class _LimitedTreeBuilder:
                     f"{self.source}: {where}: attribute {quoted(name, 40)[1:-1]} is {len(value)} characters long, "
                     f"more than {MAX_ATTRIBUTE_CHARS} (the limit of a model file)"
                 )
-        return self.builder.start(tag, attrib)
 
     def end(self, tag: str) -> Element:
         self.depth -= 1
@@ -163,12 +167,11 @@ def check_urdf_numbers(robot: Element, source: str) -> None:
                 values = [float(part) for part in text.split()]
             except ValueError:
                 continue
-            where = f"<{element.tag} {attribute}={quoted(text)}>"
             if not all(math.isfinite(v) and abs(v) <= largest for v in values):
                 bound = " and at most 1e+06 in size (the file's unit)" if largest == MAX_LENGTH else ""
-                raise ModelFormatError(f"{source}: {where}: the numbers must be finite{bound}")
+                raise ModelFormatError(f"{source}: <{element.tag} {attribute}={quoted(text)}>: the numbers must be finite{bound}")
             if element.tag == "axis" and len(values) == count and math.hypot(*values) < SMALLEST_AXIS:
-                raise ModelFormatError(f"{source}: {where}: a joint axis must have a non-zero direction")
+                raise ModelFormatError(f"{source}: <{element.tag} {attribute}={quoted(text)}>: a joint axis must have a non-zero direction")
 
 
 EXTENSION_TAGS = ("loop_closure", "limb", "platform", "joint_axes")

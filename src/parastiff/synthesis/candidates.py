@@ -1,10 +1,14 @@
 """The candidates of a design: the template run by xacro at each set of arguments, once, and what the indices read.
 
 The template stays the one source of the geometry: every candidate is the URDF xacro writes
-for its arguments, loaded as any model is. xacro in the process takes ~0.1 s a candidate,
-so each distinct set of arguments is rendered once (an LRU cache keyed by the arguments'
-text): an optimiser's line searches, a start revisited and the report's final evaluation
-reuse it.
+for its arguments, loaded as any model is. xacro in the process takes ~0.15 s a candidate,
+so the cache runs it once, traced (:mod:`parastiff.model.xacro_trace`), and replays the
+template's arithmetic for every other candidate (~1 ms: the same numbers bit for bit, its
+first replays checked against xacro's own output); a template the trace cannot follow, or a
+candidate whose comparisons in the template come out otherwise than in the traced run, is
+rendered by xacro. Each distinct set of arguments is loaded once (an LRU cache keyed by the
+arguments' text): an optimiser's line searches, a start revisited and the report's final
+evaluation reuse it.
 
 Each candidate is evaluated on its record with the strokes and joint ranges lifted
 (:func:`relaxed_record`): a design's constraints take the legs' lengths and the joints'
@@ -26,12 +30,17 @@ from ..batch import BatchGeometry
 from ..errors import ParastiffError
 from ..importing import load_mechanism_from_string
 from ..model.build import render_template
+from ..model.xacro_trace import FAILED_RUN, TemplateReplay, trace_template
+from ..workspace.designs import ALIASES
 
 if TYPE_CHECKING:
     from ..kinematics.mechanism import Mechanism
     from .spec import DesignSpec
 
 Array = NDArray[np.float64]
+
+TRACE_ATTEMPTS = 3
+"""Candidates on which the template's trace is tried (xacro may fail on a candidate's own arguments)."""
 
 CACHE_SIZE = 512
 """Candidates kept (a mechanism and its URDF text are ~1 MB)."""
@@ -73,15 +82,42 @@ class CandidateCache:
     """Renders and loads the candidates of one spec, each distinct set of arguments once.
 
     Attributes:
-        renders: xacro runs so far (distinct candidates).
+        renders: candidates made so far (distinct sets of arguments).
+        xacro_runs: how many of them xacro rendered (the others were replays).
+        replay: the template's traced run, or why it is not replayed (a one-line reason);
+            None before the first candidate.
 
     """
 
-    def __init__(self, spec: DesignSpec, size: int = CACHE_SIZE) -> None:
+    def __init__(self, spec: DesignSpec, size: int = CACHE_SIZE, replay: bool = True) -> None:
         self.spec = spec
         self.size = size
         self.renders = 0
+        self.xacro_runs = 0
+        self.replay: TemplateReplay | str | None = None if replay else "replay off"
+        self._traces = 0
         self._cache: OrderedDict[tuple[tuple[str, str], ...], Candidate] = OrderedDict()
+
+    def urdf(self, arguments: dict[str, str]) -> str:
+        """The URDF of a candidate: the traced run's replay where it holds, else xacro's.
+
+        Raises:
+            BuildError: xacro failed on these arguments.
+
+        """
+        name = self.spec.template.name.removesuffix(".urdf.xacro")
+        if self.replay is None and self._traces < TRACE_ATTEMPTS:
+            self._traces += 1
+            free = sorted({t for v in self.spec.variables for t in ALIASES.get(v.name, (v.name,))})
+            traced = trace_template(self.spec.template, arguments, free, robot_name=name)
+            failed = isinstance(traced, str) and traced.startswith(FAILED_RUN)
+            self.replay = None if failed and self._traces < TRACE_ATTEMPTS else traced
+        if isinstance(self.replay, TemplateReplay):
+            text = self.replay.render(arguments, robot_name=name)
+            if text is not None:
+                return text
+        self.xacro_runs += 1
+        return render_template(self.spec.template, arguments, robot_name=name)
 
     def candidate(self, values: dict[str, float]) -> Candidate:
         """The candidate whose variables are ``values`` (the template's units)."""
@@ -92,7 +128,7 @@ class CandidateCache:
             return self._cache[key]
         self.renders += 1
         try:
-            urdf = render_template(self.spec.template, arguments, robot_name=self.spec.template.name.removesuffix(".urdf.xacro"))
+            urdf = self.urdf(arguments)
             mech = load_mechanism_from_string(urdf, source=self.spec.template.name, name="candidate")
             made = Candidate(arguments, urdf, mech, relaxed_record(mech.batch_geometry))
         except ParastiffError as exc:
