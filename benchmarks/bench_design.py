@@ -1,13 +1,16 @@
 """Benchmark of design synthesis (not a test): a candidate's rendering, its evaluation over 1000 poses, a whole run.
 
-- render: xacro in the process on the stewart_gough template and the model loaded (the
-  candidate's cost, paid once per distinct set of arguments);
+- candidate: a new set of arguments made a model, by xacro in the process (the template's
+  full expansion) and by the traced template's replay (model/xacro_trace.py), each then
+  loaded (the candidate's cost, paid once per distinct set of arguments);
 - evaluate: one candidate over a 1000-pose workspace with the objective and constraints
   of stiffness, leg clearance, joint angle, strokes and cones (no f1), then with f1;
 - run: the two-variable gradient problem of examples/design/stewart_gough_stiffness.toml from the
-  command line (``parastiff design``, the interpreter's start included).
+  command line (``parastiff design``, the interpreter's start included);
+- with ``--nsga``: NSGA-II, 100 x 50 generations over 100 poses, two objectives, from the
+  command line (minutes).
 
-Run: .venv/bin/python benchmarks/bench_design.py [--repeat 7]
+Run: .venv/bin/python benchmarks/bench_design.py [--repeat 7] [--nsga]
 
 Medians over ``--repeat`` runs after a warm-up, with the load average at the start and the
 end (the machine may be shared). Results: docs/design.md, "Speed".
@@ -16,6 +19,7 @@ end (the machine may be shared). Results: docs/design.md, "Speed".
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import statistics
 import subprocess
@@ -53,6 +57,7 @@ def median_ms(function, repeat: int) -> tuple[float, float, float]:  # type: ign
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--nsga", action="store_true", help="also time NSGA-II 100 x 50 over 100 poses (minutes)")
     args = parser.parse_args()
     print(f"load average at the start: {os.getloadavg()[0]:.2f}; {os.cpu_count()} cores")
     base = {
@@ -67,12 +72,21 @@ def main() -> None:
     assert spec.offsets.shape[0] == 1000
     counter = iter(range(10**6))
 
+    by_xacro, replayed = CandidateCache(spec, replay=False), CandidateCache(spec)
+    for _ in range(3):  # the trace and the replays checked against xacro
+        replayed.candidate({"height": 0.43 + 1e-7 * next(counter), "platform_radius": 0.15})
+
     def render() -> None:
-        cache = CandidateCache(spec)
-        cache.candidate({"height": 0.43 + 1e-7 * next(counter), "platform_radius": 0.15})
+        by_xacro.candidate({"height": 0.43 + 1e-7 * next(counter), "platform_radius": 0.15})
+
+    def replay() -> None:
+        replayed.candidate({"height": 0.43 + 1e-7 * next(counter), "platform_radius": 0.15})
 
     m, lo, hi = median_ms(render, args.repeat)
-    print(f"render (xacro in the process + load)      {m:8.2f} ms ({lo:.2f}..{hi:.2f})")
+    print(f"candidate by xacro + load                 {m:8.2f} ms ({lo:.2f}..{hi:.2f})")
+    m, lo, hi = median_ms(replay, 3 * args.repeat)
+    print(f"candidate by the replay + load            {m:8.2f} ms ({lo:.2f}..{hi:.2f})")
+    assert replayed.xacro_runs == 0
     candidate = CandidateCache(spec).candidate({"height": 0.43, "platform_radius": 0.15})
     m1, lo, hi = median_ms(lambda: evaluate(candidate, spec), args.repeat)
     print(f"evaluate, 1000 poses, 5 constraints       {m1:8.2f} ms ({lo:.2f}..{hi:.2f})")
@@ -87,7 +101,43 @@ def main() -> None:
         times.append(time.perf_counter() - start)
     assert out.returncode == 0, out.stderr
     print(f"parastiff design (two variables, 9 poses) {1e3 * statistics.median(times):8.0f} ms (of 3 runs; start included)")
+    if args.nsga:
+        nsga(base)
     print(f"load average at the end: {os.getloadavg()[0]:.2f}")
+
+
+def toml_text(spec: dict) -> str:  # type: ignore[type-arg]
+    """The spec as TOML: top-level strings, then one table a key (strings, numbers and lists of them)."""
+    lines = [f"{k} = {json.dumps(v)}" for k, v in spec.items() if not isinstance(v, dict)]
+    for name, table in spec.items():
+        if isinstance(table, dict):
+            lines += [f"[{name}]", *(f"{k} = {json.dumps(v)}" for k, v in table.items())]
+    return "\n".join(lines) + "\n"
+
+
+def nsga(base: dict) -> None:  # type: ignore[type-arg]
+    """NSGA-II 100 x 50 over 100 poses from the command line, once."""
+    import tempfile
+
+    spec = {
+        **{k: v for k, v in base.items() if k not in ("objective", "constraint", "workspace")},
+        "workspace": {"x": [-0.02, 0.02, 10], "yaw": [-0.05, 0.05, 10]},
+        "objective": {"pareto": ["stiffness_x", "stiffness_z"]},
+        "optimizer": {"population": 100, "generations": 50, "seed": 1},
+    }
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "nsga.toml"
+        path.write_text(toml_text(spec), encoding="utf-8")
+        start = time.perf_counter()
+        out = subprocess.run(
+            [sys.executable, "-m", "parastiff", "design", str(path), "--json"], check=False, capture_output=True, text=True
+        )
+        elapsed = time.perf_counter() - start
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout)
+    print(
+        f"NSGA-II 100 x 50, 100 poses               {elapsed:8.1f} s  ({result['evaluations']} candidates, {len(result['front'])} on the front)"
+    )
 
 
 if __name__ == "__main__":

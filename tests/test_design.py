@@ -305,8 +305,25 @@ def test_the_pareto_front_has_no_dominated_point_and_is_reproducible():
     c = np.linalg.inv(probe.home().stiffness_matrix)
     assert 1 / c[0, 0] == pytest.approx(first.front[0].objectives["stiffness_x"], rel=1e-9)
     assert 1 / c[2, 2] == pytest.approx(first.front[0].objectives["stiffness_z"], rel=1e-9)
-    again = design(PARETO)
+    calls: list[tuple[int, int | None]] = []
+    again = design(PARETO, progress=lambda count, total: calls.append((count, total)))
     assert [p.variables for p in again.front] == [p.variables for p in first.front]  # the seed fixes the run
+    spec = read_spec(PARETO)
+    assert {total for _, total in calls} == {spec.population * spec.generations}  # the bar's total, known beforehand
+    assert [count for count, _ in calls] == sorted(count for count, _ in calls) and calls[-1][0] == again.evaluations
+
+
+def test_the_progress_bar_counts_candidates():
+    import io
+
+    from parastiff.workspace.progress import ProgressBar
+
+    stream = io.StringIO()
+    bar = ProgressBar("design ", stream=stream, width=10, unit="candidates")
+    bar(25, 100)
+    bar(100, 100)
+    lines = stream.getvalue()
+    assert "[##........]  25%  25/100 candidates" in lines and lines.endswith("s\n")
 
 
 def test_a_pareto_spec_lists_two_or_three_distinct_indices():

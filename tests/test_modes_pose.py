@@ -162,17 +162,22 @@ def test_the_dominant_motion_is_named() -> None:
     assert dominant_motion(np.array([0, 0, 0, 0, 0, 1.0]), 0.2) == "yaw"
 
 
-@pytest.mark.parametrize(
-    "name", ["paper_6sps", "hexapod_6ups", "spherical_3ups_3us", "mixed_5ups_1us", "machining_hexapod", "stewart_6_3", "stewart_3_3"]
-)
-def test_the_batched_frequencies_are_the_single_pose_ones(name: str) -> None:
+BATCH_MODELS = ["paper_6sps", "hexapod_6ups", "spherical_3ups_3us", "mixed_5ups_1us", "machining_hexapod", "stewart_6_3", "stewart_3_3"]
+
+
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
+@pytest.mark.parametrize("name", BATCH_MODELS)
+def test_the_batched_frequencies_are_the_single_pose_ones(name: str, backend: str) -> None:
     # The same M_x from the same inertials by two codes (Pinocchio's CRBA on the closure null
-    # space; products of exponentials per leg), and the same K: measured 1e-14, asserted 1e-10.
+    # space; products of exponentials per leg, in numpy or compiled), and the same K: measured
+    # 1e-14, asserted 1e-10.
+    if backend == "numba":
+        pytest.importorskip("numba")
     mech = parastiff.load(name)
     rng = np.random.default_rng(7)
     poses = mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (6, 6)) * np.array([0.02, 0.02, 0.02, 0.05, 0.05, 0.05])
     payload = Payload(7.0, np.array([0.01, 0.02, 0.05]), np.array([[0.2, 0.01, 0.0], [0.01, 0.3, 0.02], [0.0, 0.02, 0.25]]))
-    batch = mech.frequencies_many(poses, payload=payload)
+    batch = mech.frequencies_many(poses, payload=payload, backend=backend)
     assert batch.ok.sum() >= 4
     np.testing.assert_array_equal(batch.ok, batch.status == 0)
     for i in np.flatnonzero(batch.ok):
@@ -181,6 +186,32 @@ def test_the_batched_frequencies_are_the_single_pose_ones(name: str) -> None:
         np.testing.assert_allclose(batch.mass_matrices[i], m_x, rtol=0, atol=1e-10 * np.abs(m_x).max())
         np.testing.assert_allclose(batch.frequencies[i], cfg.modes(payload=payload).frequencies, rtol=1e-10)
     assert np.isnan(batch.first[batch.status != 0]).all()
+
+
+@pytest.mark.parametrize("name", BATCH_MODELS)
+def test_the_compiled_frequencies_are_the_numpy_ones_over_a_workspace(name: str) -> None:
+    # 700 poses: the compiled kernel's parallel blocks; the same model by two codes (numpy's SVD
+    # and eigh against scalar closed forms, Householder and QL): measured 1e-13, asserted 1e-10
+    pytest.importorskip("numba")
+    mech = parastiff.load(name)
+    rng = np.random.default_rng(8)
+    poses = mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (700, 6)) * np.array([0.03, 0.03, 0.03, 0.08, 0.08, 0.08])
+    payload = Payload(4.0, np.array([0.0, 0.01, 0.04]))
+    compiled = mech.frequencies_many(poses, payload=payload, backend="numba")
+    reference = mech.frequencies_many(poses, payload=payload, backend="numpy")
+    np.testing.assert_array_equal(compiled.status, reference.status)
+    np.testing.assert_allclose(compiled.frequencies, reference.frequencies, rtol=1e-10)
+    scale = np.nanmax(np.abs(reference.mass_matrices))
+    np.testing.assert_allclose(compiled.mass_matrices, reference.mass_matrices, rtol=0, atol=1e-12 * scale)
+
+
+def test_a_massless_platform_is_singular_in_both_batches() -> None:
+    pytest.importorskip("numba")
+    mech = weightless(parastiff.load("hexapod_6ups"))
+    poses = np.tile(mech.home_pose.as_vector(), (3, 1))
+    for backend in ("numpy", "numba"):
+        batch = mech.frequencies_many(poses, backend=backend)
+        assert (batch.status == 2).all() and np.isnan(batch.frequencies).all()
 
 
 def test_the_batch_marks_unreachable_poses_and_refuses_a_hanging_platform() -> None:

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, fields, replace
+from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -34,6 +35,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from ..batch.analyze import analyze_many
+from ..batch.kernels import numba_backend
 from ..batch.kernels.rotations import rpy_matrices
 from ..batch.kernels.status import OK, SINGULAR
 from ..conventions import TWO_FORCE_TYPES
@@ -87,6 +89,7 @@ class BatchInertia:
             platform frame [kg, m, kg m^2 about its centre of mass].
         solver: subproblem 2 of the legs' base joints (the closed form's).
         home_lengths: |A_i B_i| at q = 0 [m].
+        base_points, local_points: A_i in the base frame and B_i in the platform frame (n x 3) [m].
 
     """
 
@@ -96,6 +99,46 @@ class BatchInertia:
     platform_inertia: Array
     solver: TwoAxisSolver
     home_lengths: Array
+    base_points: Array
+    local_points: Array
+
+    @cached_property
+    def kernel_tables(self) -> tuple[Any, ...] | None:
+        """The legs as :func:`parastiff.batch.kernels.compiled_modes.frequencies` takes them, or None for a leg it does not.
+
+        (base points, platform points, home lengths, the solver's projections, polynomial,
+        gamma factor and home branch, the chain table, joint counts, virtual-stretch flags).
+        """
+        from ..batch.kernels.compiled_modes import JOINT_COLUMNS, MAX_JOINTS
+
+        n = len(self.legs)
+        chains = np.zeros((n, MAX_JOINTS, JOINT_COLUMNS))
+        counts = np.zeros(n, dtype=np.int64)
+        for i, leg in enumerate(self.legs):
+            m = len(leg.revolute)
+            if m + leg.virtual_stretch not in (3, 4):
+                return None
+            counts[i] = m
+            for k in range(m):
+                chains[i, k] = np.concatenate(
+                    [
+                        [float(leg.revolute[k])],
+                        leg.axes[k],
+                        leg.points[k],
+                        [float(leg.source[k]), leg.masses[k]],
+                        leg.centres[k],
+                        leg.inertias[k].ravel(),
+                    ]
+                )
+        solver = self.solver
+        return tuple(
+            np.ascontiguousarray(a)
+            for a in (
+                self.base_points, self.local_points, self.home_lengths, solver.projections, solver.polynomial,
+                solver.gamma_factor, solver.home_branch, chains, counts,
+                np.array([leg.virtual_stretch for leg in self.legs], dtype=np.bool_),
+            )
+        )  # fmt: skip
 
     @classmethod
     def of(cls, mech: Mechanism) -> BatchInertia:
@@ -133,6 +176,8 @@ class BatchInertia:
             platform_inertia=np.array(body.inertia),
             solver=start.solver,
             home_lengths=np.array(start.home_lengths),
+            base_points=np.array(start.base_points, dtype=np.float64),
+            local_points=np.array(start.local_points, dtype=np.float64),
         )
 
 
@@ -222,7 +267,25 @@ def frequencies_many(
     n = len(status)
     frequencies = np.full((n, 6), np.nan)
     masses = np.full((n, 6, 6), np.nan)
-    if good.size:
+    if good.size and backend != "numpy" and numba_backend.available() and inertia.kernel_tables is not None:
+        from ..batch.kernels.compiled_modes import frequencies as compiled
+
+        completed = np.ascontiguousarray(np.asarray(stiff.poses)[good])
+        mass, first, second = _platform_moments(inertia, payload)
+        inputs = (
+            completed,
+            np.ascontiguousarray(np.asarray(stiff.stiffness_matrix)[good]),
+            *inertia.kernel_tables,
+            mass,
+            np.ascontiguousarray(first, dtype=np.float64),
+            np.ascontiguousarray(second, dtype=np.float64),
+            float(mech.characteristic_length),
+        )
+        omega_squared, m_x, singular = compiled(inputs, good.size)
+        masses[good] = m_x
+        status[good[singular]] = SINGULAR
+        frequencies[good[~singular]] = frequencies_hz(omega_squared[~singular])
+    elif good.size:
         m_x = batch_mass_matrices(mech, inertia, np.asarray(stiff.poses)[good], payload)
         masses[good] = m_x
         scale = np.concatenate([np.ones(3), np.full(3, 1.0 / mech.characteristic_length)])
@@ -269,14 +332,20 @@ def _tile(solver: TwoAxisSolver, times: int) -> TwoAxisSolver:
     )
 
 
-def _platform_inertia(inertia: BatchInertia, rotation: Array, payload: Payload | None) -> Array:
-    """The platform body's (and payload's) spatial inertia about P in base axes (N x 6 x 6)."""
+def _platform_moments(inertia: BatchInertia, payload: Payload | None) -> tuple[float, Array, Array]:
+    """The platform's (and payload's) mass [kg], first moment m c [kg m] and second moment about P [kg m^2], platform frame."""
     mass, first, second = inertia.platform_mass, inertia.platform_mass * inertia.platform_centre, np.array(inertia.platform_inertia)
     second = second + inertia.platform_mass * _skew(inertia.platform_centre[None])[0].T @ _skew(inertia.platform_centre[None])[0]
     if payload is not None:
         c = np.asarray(payload.centre_of_mass)
         sc = _skew(c[None])[0]
         mass, first, second = mass + payload.mass, first + payload.mass * c, second + np.asarray(payload.inertia) + payload.mass * sc.T @ sc
+    return float(mass), first, second
+
+
+def _platform_inertia(inertia: BatchInertia, rotation: Array, payload: Payload | None) -> Array:
+    """The platform body's (and payload's) spatial inertia about P in base axes (N x 6 x 6)."""
+    mass, first, second = _platform_moments(inertia, payload)
     h = rotation @ first  # N x 3: m c in base axes
     out = np.zeros((rotation.shape[0], 6, 6))
     out[:, :3, :3] = mass * np.eye(3)

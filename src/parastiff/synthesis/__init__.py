@@ -29,7 +29,7 @@ __all__ = ["DesignResult", "DesignSpec", "ParetoResult", "design", "read_spec"]
 def design(
     spec: DesignSpec | str | Path | Mapping[str, Any],
     seed: int | None = None,
-    progress: Callable[[int], None] | None = None,
+    progress: Callable[[int, int | None], None] | None = None,
     scheduler: str | None = None,
 ) -> DesignResult | ParetoResult:
     """Search the spec's variables for the best worst case of its objective under its constraints.
@@ -39,7 +39,8 @@ def design(
     Args:
         spec: a :class:`DesignSpec`, a TOML file's path or a mapping of its keys.
         seed: overrides the spec's ``[optimizer] seed`` (the random starts).
-        progress: called with the number of candidates evaluated so far.
+        progress: called with the candidates evaluated so far and their total (NSGA-II's population x
+            generations; None for a gradient search).
         scheduler: a Dask scheduler's address: a Pareto spec's populations are evaluated there.
 
     Raises:

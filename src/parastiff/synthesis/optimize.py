@@ -52,7 +52,7 @@ class Run:
 class Problem:
     """The spec's search over scaled variables u in [0, 1]^n (module docstring)."""
 
-    def __init__(self, spec: DesignSpec, cache: CandidateCache, progress: Callable[[int], None] | None = None) -> None:
+    def __init__(self, spec: DesignSpec, cache: CandidateCache, progress: Callable[[int, int | None], None] | None = None) -> None:
         self.spec = spec
         self.cache = cache
         self.progress = progress
@@ -76,7 +76,7 @@ class Problem:
         if key not in self._evaluations:
             self._evaluations[key] = evaluate(self.cache.candidate(self.variables(u)), self.spec, self.scale)
             if self.progress is not None:
-                self.progress(self.cache.renders)
+                self.progress(self.cache.renders, None)
             if self.margin_count is None and self._evaluations[key].candidate.mechanism is not None:
                 self.margin_count = self._evaluations[key].margins.size
                 self.sample_count = self._evaluations[key].samples.size

@@ -92,12 +92,29 @@ def objective_values(spec: DesignSpec, cache: CandidateCache, values: dict[str, 
     return worsts, violation, e.failure
 
 
+_WORKER_CACHES: dict[tuple[object, ...], CandidateCache] = {}
+"""A worker process's candidate caches, by template, fixed arguments and variables (its traced template kept between tasks)."""
+
+WORKER_CACHES = 4
+"""Specs a worker keeps a cache for."""
+
+
+def worker_cache(spec: DesignSpec) -> CandidateCache:
+    """The cache of this process for ``spec``'s candidates (made on its first task: xacro traced once per worker)."""
+    key = (str(spec.template), tuple(sorted(spec.args.items())), tuple(v.name for v in spec.variables))
+    if key not in _WORKER_CACHES:
+        while len(_WORKER_CACHES) >= WORKER_CACHES:
+            _WORKER_CACHES.pop(next(iter(_WORKER_CACHES)))
+        _WORKER_CACHES[key] = CandidateCache(spec, size=64)
+    return _WORKER_CACHES[key]
+
+
 def remote_objectives(spec: DesignSpec, values: dict[str, float]) -> tuple[Array, float, str | None]:
-    """:func:`objective_values` of one candidate with a cache of its own: a task a Dask worker runs."""
-    return objective_values(spec, CandidateCache(spec, size=1), values)
+    """:func:`objective_values` of one candidate on this process's cache: a task a Dask worker runs."""
+    return objective_values(spec, worker_cache(spec), values)
 
 
-def pareto_front(spec: DesignSpec, progress: Callable[[int], None] | None = None, scheduler: str | None = None) -> ParetoResult:
+def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] | None = None, scheduler: str | None = None) -> ParetoResult:
     """NSGA-II over the spec's variables (module docstring); each generation's candidates on Dask when ``scheduler`` is given.
 
     On Dask every candidate is a task (:func:`remote_objectives`: the worker renders and
@@ -138,7 +155,7 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int], None] | None = None
                 g[row, 0] = violation
             out["F"], out["G"] = f, g
             if progress is not None:
-                progress(cache.renders + counted[0])
+                progress(cache.renders + counted[0], spec.population * spec.generations)
 
     counted = [0]
     client = None

@@ -42,6 +42,7 @@ them smoothly).
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -104,26 +105,14 @@ def _vwi(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[n
     return np.asarray(res.vwi), np.asarray(res.status)
 
 
-def _stiffness_index(reduce: Callable[[Array, float], Array]) -> Callable[[Mechanism, Array, MapLoad], tuple[Array, NDArray[np.int8]]]:
-    """An index of K per pose: ``reduce(K stack, characteristic length)`` over the poses whose K exists."""
+def _stiffness_index(columns: slice | int) -> Callable[[Mechanism, Array, MapLoad], tuple[Array, NDArray[np.int8]]]:
+    """An index of K per pose: ``columns`` of :func:`stiffness_table` (NaN where K does not exist)."""
 
     def evaluate(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-        record = _record(mech, load)
-        k, status = stiffness_stack(record, poses, load)
-        ok = np.isfinite(k).all(axis=(1, 2))
-        if not ok.any():
-            return np.full(k.shape[0], np.nan), status
-        good = reduce(k[ok], record.characteristic_length)
-        values = np.full((k.shape[0], *good.shape[1:]), np.nan)
-        values[ok] = good
-        return values, status
+        table, status = stiffness_table(_record(mech, load), poses, load)
+        return np.array(table[:, columns]), status
 
     return evaluate
-
-
-def _eigenvalues(blocks: Array) -> Array:
-    """The eigenvalues of every 3 x 3 block (N x 3, ascending); the index is the smallest (its worst column)."""
-    return np.asarray(np.linalg.eigvalsh(blocks), dtype=np.float64)
 
 
 def stiffness_stack(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
@@ -140,23 +129,58 @@ def stiffness_stack(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple
     return out
 
 
-def _directional(j: int) -> Callable[[Array, float], Array]:
-    return lambda k, _: 1.0 / np.linalg.inv(k)[:, j, j]
+STIFFNESS_TABLE: dict[str, slice | int] = {
+    "eigenvalues_tt": slice(0, 3),
+    "eigenvalues_rr": slice(3, 6),
+    "condition_tt": 6,
+    "condition_rr": 7,
+    "condition": 8,
+    "directional": slice(9, 15),
+}
+"""The columns of :func:`stiffness_table`."""
 
 
-def _block_ratio(block: slice) -> Callable[[Array, float], Array]:
-    def ratio(k: Array, _: float) -> Array:
-        eig = np.linalg.eigvalsh(k[:, block, block])
-        return eig[:, -1] / eig[:, 0]
+def stiffness_table(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
+    """Every index of K at every pose (N x 15, :data:`STIFFNESS_TABLE`) and the statuses, once per ``load.shared``.
 
-    return ratio
+    Compiled (:func:`parastiff.batch.kernels.compiled_indices.stiffness_table`) when numba
+    is installed, else :func:`stiffness_table_numpy`; the two agree to rounding (tests).
+    """
+    from ..batch.kernels import numba_backend
+
+    key = "stiffness_table"
+    if load.shared is not None and key in load.shared:
+        return load.shared[key]  # type: ignore[return-value]
+    k, status = stiffness_stack(record, poses, load)
+    if numba_backend.available():
+        from ..batch.kernels.compiled_indices import stiffness_table as compiled
+
+        table = compiled(np.ascontiguousarray(k), float(record.characteristic_length))
+    else:
+        table = stiffness_table_numpy(k, record.characteristic_length)
+    out = (np.asarray(table, dtype=np.float64), status)
+    if load.shared is not None:
+        load.shared[key] = out
+    return out
 
 
-def _scaled_condition(k: Array, length: float) -> Array:
-    """The 2-norm condition number of S K S: for a symmetric positive definite K the ratio of its extreme eigenvalues."""
+def stiffness_table_numpy(k: Array, length: float) -> Array:
+    """:func:`stiffness_table`'s columns in numpy (the reference): eigvalsh of the blocks, of S K S, and inv(K)."""
+    table = np.full((k.shape[0], 15), np.nan)
+    ok = np.isfinite(k).all(axis=(1, 2))
+    if not ok.any():
+        return table
+    good = k[ok]
+    eig_t, eig_r = np.linalg.eigvalsh(good[:, :3, :3]), np.linalg.eigvalsh(good[:, 3:, 3:])
     s = np.array([1.0, 1.0, 1.0, *([1.0 / length] * 3)])
-    eig = np.linalg.eigvalsh(k * np.outer(s, s))
-    return np.asarray(np.abs(eig).max(axis=1) / np.abs(eig).min(axis=1), dtype=np.float64)
+    eig = np.abs(np.linalg.eigvalsh(good * np.outer(s, s)))
+    rows = np.full((good.shape[0], 15), np.nan)
+    rows[:, 0:3], rows[:, 3:6] = eig_t, eig_r
+    rows[:, 6], rows[:, 7] = eig_t[:, -1] / eig_t[:, 0], eig_r[:, -1] / eig_r[:, 0]
+    rows[:, 8] = eig.max(axis=1) / eig.min(axis=1)
+    rows[:, 9:15] = 1.0 / np.diagonal(np.linalg.inv(good), axis1=1, axis2=2)
+    table[ok] = rows
+    return table
 
 
 def leg_lines(record: BatchGeometry, poses: Array) -> tuple[Array, Array]:
@@ -172,33 +196,21 @@ def _ok(poses: Array) -> NDArray[np.int8]:
     return np.zeros(poses.shape[0], dtype=np.int8)
 
 
-def _leg_length(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-    base, tips = leg_lines(_record(mech, load), poses)
-    return np.linalg.norm(tips - base, axis=2), _ok(poses)
+_PAIRS: weakref.WeakKeyDictionary[BatchGeometry, NDArray[np.intp]] = weakref.WeakKeyDictionary()
 
 
-def _joint_angle(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-    from ..batch.kernels.rotations import rpy_matrices
+def clearance_pairs(record: BatchGeometry) -> NDArray[np.intp]:
+    """The pairs of legs whose clearance counts (P x 2): those that share no joint at home (kept per record)."""
+    if record in _PAIRS:
+        return _PAIRS[record]
+    pairs = _clearance_pairs(record)
+    _PAIRS[record] = pairs
+    return pairs
 
-    record = _record(mech, load)
-    base, tips = leg_lines(record, poses)
+
+def _clearance_pairs(record: BatchGeometry) -> NDArray[np.intp]:
     home_base, home_tips = leg_lines(record, record.home_pose[None, :])
-    d = (tips - base) / np.linalg.norm(tips - base, axis=2)[:, :, None]
-    d0 = ((home_tips - home_base) / np.linalg.norm(home_tips - home_base, axis=2)[:, :, None])[0]
-    rotations = rpy_matrices(np.ascontiguousarray(poses[:, 3:]))
-    home_rotation = rpy_matrices(np.ascontiguousarray(record.home_pose[None, 3:]))[0]
-    local = np.einsum("nji,nkj->nki", rotations, d)  # R^T d: the leg's direction in the platform frame
-    local0 = d0 @ home_rotation
-    base_angle = np.arccos(np.clip(np.einsum("nki,ki->nk", d, d0), -1.0, 1.0))
-    platform_angle = np.arccos(np.clip(np.einsum("nki,ki->nk", local, local0), -1.0, 1.0))
-    return np.degrees(np.hstack([base_angle, platform_angle])), _ok(poses)
-
-
-def _leg_clearance(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-    record = _record(mech, load)
-    base, tips = leg_lines(record, poses)
-    home_base, home_tips = leg_lines(record, record.home_pose[None, :])
-    n = base.shape[1]
+    n = home_base.shape[1]
     size = record.characteristic_length
     pairs = []
     for i in range(n):
@@ -206,11 +218,72 @@ def _leg_clearance(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array,
             ends = np.array([home_base[0, i], home_tips[0, i]])[:, None, :] - np.array([home_base[0, j], home_tips[0, j]])[None, :, :]
             if np.linalg.norm(ends, axis=2).min() > 1e-9 * size:  # legs that share a joint touch there by design
                 pairs.append((i, j))
-    if not pairs:
-        return np.full(poses.shape[0], np.inf), _ok(poses)
-    first, second = (np.array(side) for side in zip(*pairs, strict=True))
+    return np.array(pairs, dtype=np.intp).reshape(-1, 2)
+
+
+def leg_table(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array, Array, Array]:
+    """Every leg's length [m], every joint's deflection [deg] and the legs' clearance [m] at every pose, once per ``load.shared``.
+
+    Compiled (:func:`parastiff.batch.kernels.compiled_indices.leg_table`) when numba is
+    installed, else :func:`leg_table_numpy`; the two agree to rounding (tests).
+    """
+    from ..batch.kernels import numba_backend
+
+    key = "legs"
+    if load.shared is not None and key in load.shared:
+        return load.shared[key]  # type: ignore[return-value]
+    pairs = clearance_pairs(record)
+    if numba_backend.available():
+        from ..batch.kernels.compiled_indices import leg_table as compiled
+
+        lengths, radians, clearance = compiled(
+            np.ascontiguousarray(record.base_points, dtype=np.float64),
+            np.ascontiguousarray(record.platform_points, dtype=np.float64),
+            np.ascontiguousarray(record.home_pose, dtype=np.float64),
+            np.ascontiguousarray(poses, dtype=np.float64),
+            pairs,
+        )
+        out = (lengths, np.degrees(radians), clearance)
+    else:
+        out = leg_table_numpy(record, poses, pairs)
+    if load.shared is not None:
+        load.shared[key] = out
+    return out
+
+
+def leg_table_numpy(record: BatchGeometry, poses: Array, pairs: NDArray[np.intp]) -> tuple[Array, Array, Array]:
+    """:func:`leg_table` in numpy (the reference)."""
+    from ..batch.kernels.rotations import rpy_matrices
+
+    base, tips = leg_lines(record, poses)
+    lengths = np.linalg.norm(tips - base, axis=2)
+    home_base, home_tips = leg_lines(record, record.home_pose[None, :])
+    d = (tips - base) / lengths[:, :, None]
+    d0 = ((home_tips - home_base) / np.linalg.norm(home_tips - home_base, axis=2)[:, :, None])[0]
+    rotations = rpy_matrices(np.ascontiguousarray(poses[:, 3:]))
+    home_rotation = rpy_matrices(np.ascontiguousarray(record.home_pose[None, 3:]))[0]
+    local = np.einsum("nji,nkj->nki", rotations, d)  # R^T d: the leg's direction in the platform frame
+    local0 = d0 @ home_rotation
+    base_angle = np.arccos(np.clip(np.einsum("nki,ki->nk", d, d0), -1.0, 1.0))
+    platform_angle = np.arccos(np.clip(np.einsum("nki,ki->nk", local, local0), -1.0, 1.0))
+    angles = np.degrees(np.hstack([base_angle, platform_angle]))
+    if pairs.shape[0] == 0:
+        return lengths, angles, np.full(poses.shape[0], np.inf)
+    first, second = pairs[:, 0], pairs[:, 1]
     distance = segment_distances(base[:, first], tips[:, first], base[:, second], tips[:, second])
-    return distance.min(axis=1), _ok(poses)
+    return lengths, angles, distance.min(axis=1)
+
+
+def _leg_length(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
+    return leg_table(_record(mech, load), poses, load)[0], _ok(poses)
+
+
+def _joint_angle(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
+    return leg_table(_record(mech, load), poses, load)[1], _ok(poses)
+
+
+def _leg_clearance(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
+    return leg_table(_record(mech, load), poses, load)[2], _ok(poses)
 
 
 def segment_distances(p0: Array, p1: Array, q0: Array, q1: Array) -> Array:
@@ -298,20 +371,20 @@ MAP_INDICES: dict[str, MapIndex] = {
             "smallest eigenvalue of K_tt [N/m]",
             "N/m",
             "max",
-            _stiffness_index(lambda k, _: _eigenvalues(k[:, :3, :3])),
+            _stiffness_index(STIFFNESS_TABLE["eigenvalues_tt"]),
         ),
         MapIndex(
             "min_rotational_stiffness",
             "smallest eigenvalue of K_rr [N m/rad]",
             "N m/rad",
             "max",
-            _stiffness_index(lambda k, _: _eigenvalues(k[:, 3:, 3:])),
+            _stiffness_index(STIFFNESS_TABLE["eigenvalues_rr"]),
         ),
-        MapIndex("translational_condition", "condition of K_tt [1]", "1", "min", _stiffness_index(_block_ratio(slice(0, 3)))),
-        MapIndex("rotational_condition", "condition of K_rr [1]", "1", "min", _stiffness_index(_block_ratio(slice(3, 6)))),
-        MapIndex("condition", "condition number of the scaled K [1]", "1", "min", _stiffness_index(_scaled_condition)),
+        MapIndex("translational_condition", "condition of K_tt [1]", "1", "min", _stiffness_index(STIFFNESS_TABLE["condition_tt"])),
+        MapIndex("rotational_condition", "condition of K_rr [1]", "1", "min", _stiffness_index(STIFFNESS_TABLE["condition_rr"])),
+        MapIndex("condition", "condition number of the scaled K [1]", "1", "min", _stiffness_index(STIFFNESS_TABLE["condition"])),
         *(
-            MapIndex(f"stiffness_{axis}", f"stiffness along {axis} [{unit}]", unit, "max", _stiffness_index(_directional(j)))
+            MapIndex(f"stiffness_{axis}", f"stiffness along {axis} [{unit}]", unit, "max", _stiffness_index(9 + j))
             for j, (axis, unit) in enumerate(
                 [("x", "N/m"), ("y", "N/m"), ("z", "N/m"), ("rx", "N m/rad"), ("ry", "N m/rad"), ("rz", "N m/rad")]
             )

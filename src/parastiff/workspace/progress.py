@@ -14,25 +14,27 @@ class ProgressBar:
         label: text before the bar.
         stream: where to draw (default stderr).
         width: characters of the bar.
+        unit: what is counted ("poses", "candidates").
 
     """
 
-    def __init__(self, label: str = "", stream: TextIO | None = None, width: int = 30) -> None:
+    def __init__(self, label: str = "", stream: TextIO | None = None, width: int = 30, unit: str = "poses") -> None:
         self.label = label
+        self.unit = unit
         self.stream = stream if stream is not None else sys.stderr
         self.width = width
         self.started = time.perf_counter()
         self._finished = False
 
     def __call__(self, done: int, total: int) -> None:
-        """Redraw for ``done`` of ``total`` poses; ends the line when done == total."""
+        """Redraw for ``done`` of ``total``; ends the line when done == total."""
         if self._finished:
             return
         fraction = done / total if total else 1.0
         filled = int(round(fraction * self.width))
         elapsed = time.perf_counter() - self.started
         bar = "#" * filled + "." * (self.width - filled)
-        self.stream.write(f"\r{self.label}[{bar}] {100 * fraction:3.0f}%  {done:.3g}/{total:.3g} poses  {elapsed:.1f} s")
+        self.stream.write(f"\r{self.label}[{bar}] {100 * fraction:3.0f}%  {done:.3g}/{total:.3g} {self.unit}  {elapsed:.1f} s")
         if done >= total:
             self.stream.write("\n")
             self._finished = True

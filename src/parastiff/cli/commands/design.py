@@ -35,15 +35,24 @@ def run(args: argparse.Namespace) -> int:
     """Run the subcommand: exit 0 when the design is optimal, 1 when not (the reason is printed)."""
     from ...synthesis import ParetoResult, design, read_spec
     from ...synthesis.outputs import write_outputs
+    from ...workspace.progress import ProgressBar
 
     spec = read_spec(Path(args.spec), args.seed)
+    shown = not args.json and sys.stderr.isatty()
+    bar = ProgressBar("design ", unit="candidates")
+    counted = [False]
 
-    def progress(count: int) -> None:
-        if not args.json and sys.stderr.isatty():
+    def progress(count: int, total: int | None) -> None:
+        if not shown:
+            return
+        if total:  # NSGA-II: population x generations
+            bar(min(count, total), total)
+        else:  # a gradient search: how many so far
             print(f"\rcandidates evaluated: {count}", end="", file=sys.stderr, flush=True)
+            counted[0] = True
 
     result = design(spec, progress=progress, scheduler=args.scheduler)
-    if not args.json and sys.stderr.isatty():
+    if counted[0]:
         print(file=sys.stderr)
     if isinstance(result, ParetoResult):
         return _report_front(args, spec, result)

@@ -1,0 +1,94 @@
+"""The compiled tables of the map and design indices (batch/kernels/compiled_indices.py) against their numpy references.
+
+Both compute the same quantities by different algorithms (cyclic Jacobi, Householder and
+QL, Gauss-Jordan against LAPACK's eigvalsh and inv), so they agree to rounding, not bit
+for bit: eigenvalues of a symmetric matrix to ~1e-15 of its norm (Weyl), a smallest
+eigenvalue and the quantities made from it to that absolute error over its size.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import parastiff
+from parastiff.batch import analyze_many
+from parastiff.workspace.map_indices import clearance_pairs, leg_table_numpy, stiffness_table_numpy
+
+pytest.importorskip("numba")
+from parastiff.batch.kernels.compiled_indices import (  # noqa: E402
+    leg_table,
+    stiffness_table,
+    symmetric_eigenvalues,
+    tridiagonal_eigenvalues,
+)
+
+MODELS = ["paper_6sps", "hexapod_6ups", "stewart_3_3", "stewart_6_3", "machining_hexapod", "spherical_3ups_3us", "mixed_5ups_1us"]
+
+
+def workspace(mech, n: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    spread = np.array([0.02, 0.02, 0.02, 0.05, 0.05, 0.05])
+    return np.asarray(mech.home_pose.as_vector()) + rng.uniform(-1.0, 1.0, (n, 6)) * spread
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_the_stiffness_table_is_numpys_to_rounding(name):
+    mech = parastiff.load(name)
+    record = mech.batch_geometry
+    k = np.asarray(analyze_many(record, workspace(mech, 700, 3), np.zeros(6), stiffness=True).stiffness_matrix)  # 700: the parallel path
+    compiled, reference = stiffness_table(k, record.characteristic_length), stiffness_table_numpy(k, record.characteristic_length)
+    assert np.array_equal(np.isnan(compiled), np.isnan(reference))
+    # eigenvalues, ratios, directional stiffness: relative 1e-11 (the smallest eigenvalue's rounding over its size, conditions here < 1e3)
+    np.testing.assert_allclose(compiled, reference, rtol=1e-11)
+    first = stiffness_table(k[:100], record.characteristic_length)  # and the serial path gives the same rows
+    np.testing.assert_array_equal(first, compiled[:100])
+
+
+def test_degenerate_and_missing_stiffness_rows():
+    rng = np.random.default_rng(5)
+    q, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+    repeated = (q * np.array([2e8, 2e8, 2e8, 3e5, 3e5, 3e5])) @ q.T
+    diagonal = np.diag([1e8, 2e8, 3e8, 1e4, 2e4, 3e4])
+    singular = np.zeros((6, 6))
+    singular[:5, :5] = np.eye(5) * 1e6
+    missing = np.full((6, 6), np.nan)
+    k = np.stack([0.5 * (repeated + repeated.T), diagonal, singular, missing])
+    table = stiffness_table(k, 0.2)
+    reference = stiffness_table_numpy(k[:2], 0.2)
+    np.testing.assert_allclose(table[:2], reference, rtol=1e-11)
+    np.testing.assert_allclose(table[1, :6], [1e8, 2e8, 3e8, 1e4, 2e4, 3e4], rtol=1e-15)  # a diagonal K: exact
+    assert np.isnan(table[2, 9:]).all() and np.isinf(table[2, 8])  # singular: no directional stiffness, condition infinite
+    assert np.isnan(table[3]).all()
+
+
+def test_the_symmetric_eigensolvers_against_lapack_over_random_spectra():
+    rng = np.random.default_rng(11)
+    for trial in range(300):
+        n = 6 if trial % 2 else 3
+        q, _ = np.linalg.qr(rng.normal(size=(n, n)))
+        spectrum = np.sort(10 ** rng.uniform(-6, 6, n)) * rng.choice([-1.0, 1.0], n)
+        a = (q * spectrum) @ q.T
+        a = 0.5 * (a + a.T)
+        reference = np.linalg.eigvalsh(a)
+        jacobi, ql, work = np.empty(n), np.empty(n), np.empty(n)
+        symmetric_eigenvalues(a.copy(), jacobi)
+        assert tridiagonal_eigenvalues(a.copy(), ql, work)
+        scale = np.abs(reference).max()
+        # both backward stable: every eigenvalue within a few eps of the norm (Weyl's bound)
+        assert np.abs(jacobi - reference).max() <= 1e-14 * scale
+        assert np.abs(ql - reference).max() <= 1e-14 * scale
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_the_leg_table_is_numpys_to_rounding(name):
+    mech = parastiff.load(name)
+    record = mech.batch_geometry
+    poses = workspace(mech, 600, 4)
+    pairs = clearance_pairs(record)
+    lengths, angles, clearance = leg_table(record.base_points, record.platform_points, record.home_pose, poses, pairs)
+    ref_lengths, ref_angles, ref_clearance = leg_table_numpy(record, poses, pairs)
+    np.testing.assert_allclose(lengths, ref_lengths, rtol=1e-14)
+    # an angle from arccos: d(angle) = d(cos) / sin(angle), so rounding of 1e-16 in the cosine is 1e-8 rad near 0
+    np.testing.assert_allclose(np.degrees(angles), ref_angles, rtol=0, atol=1e-6)
+    np.testing.assert_allclose(clearance, ref_clearance, rtol=1e-12)
