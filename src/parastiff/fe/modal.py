@@ -64,11 +64,17 @@ The platform frequencies come out lower by about k_i / (2 k_penalty) = 5e-7 rela
 
 @dataclass(frozen=True)
 class FEModes:
-    """The FE model's frequencies [Hz]: the six platform modes, all it computed, and how many idle spins were dropped."""
+    """The FE model's frequencies [Hz]: the six platform modes, all it computed, and how many idle spins were dropped.
+
+    ``shapes``: with massless legs and when asked, OpenSees's eigenvectors at the platform's
+    master node (6 x 6, column r the r-th mode: x, y, z [m], rx, ry, rz [rad] about P, as
+    OpenSees scales them), else None.
+    """
 
     frequencies: Vector
     all_frequencies: Vector
     idle_modes: int
+    shapes: NDArray[np.float64] | None = None
 
 
 class _Builder:
@@ -143,8 +149,8 @@ class _Builder:
         self.element("zeroLength", a, b, "-mat", *mats, "-dir", *dirs, "-orient", *axis.tolist(), *other.tolist())
 
 
-def fe_modes(cfg: Configuration, payload: Payload | None = None, leg_masses: bool = True) -> FEModes:
-    """The FE model's six platform frequencies [Hz] at ``cfg`` (see the module docstring).
+def fe_modes(cfg: Configuration, payload: Payload | None = None, leg_masses: bool = True, shapes: bool = False) -> FEModes:
+    """The FE model's six platform frequencies [Hz] at ``cfg`` (see the module docstring); ``shapes`` with massless legs: the eigenvectors too.
 
     Raises:
         FEAnalysisError: the eigen solve fails or gives fewer than six platform modes.
@@ -200,6 +206,9 @@ def fe_modes(cfg: Configuration, payload: Payload | None = None, leg_masses: boo
     try:
         with captured_native_output():  # the dense solver reports every infinite eigenvalue (massless DOFs) on stderr
             values = np.array(ops.eigen("-fullGenLapack", count), dtype=np.float64)
+        vectors = (
+            np.array([ops.nodeEigenvector(master, r + 1) for r in range(6)], dtype=np.float64).T if shapes and not leg_masses else None
+        )
     except Exception as exc:  # OpenSees raises plain RuntimeErrors
         ops.wipe()
         raise FEAnalysisError(f"the FE modal analysis failed: {exc}") from exc
@@ -212,6 +221,8 @@ def fe_modes(cfg: Configuration, payload: Payload | None = None, leg_masses: boo
     ordered = np.sort(finite)
     if ordered.size < idle + 6:
         raise FEAnalysisError(f"the FE modal analysis gave {ordered.size} frequencies, fewer than {idle} spins and six platform modes")
+    if vectors is not None:  # massless legs: six DOFs, six modes in OpenSees's (ascending) order
+        return FEModes(frequencies[:6], ordered, 0, vectors)
     return FEModes(ordered[idle : idle + 6], ordered, idle)
 
 

@@ -114,7 +114,7 @@ def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpe
     if memo is not None and index in memo.values:
         return memo.values[index]
     assert candidate.mechanism is not None
-    load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed, None if memo is None else memo.shared)
+    load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed, None if memo is None else memo.shared, spec.band, spec.damping)
     values, _ = MAP_INDICES[index].evaluate(candidate.mechanism, poses, load)
     values = np.asarray(values, dtype=np.float64)
     out = values[:, None] if values.ndim == 1 else values

@@ -10,7 +10,8 @@ The keys are a stable interface (docs/design.md)::
     [objective]                     # maximize = "INDEX" or minimize = "INDEX": the worst case over the workspace;
                                     #   or pareto = ["INDEX", "INDEX"(, "INDEX")]: NSGA-II (extra "pareto"), each the way its index is best
     [[constraint]]                  # index = "INDEX", min and/or max: every pose, every column
-    [load]                          # wrench = [Fx, Fy, Fz, Mx, My, Mz] (default [0, 0, -1, 0, 0, 0]), payload = [m, cx, cy, cz]
+    [load]                          # wrench = [Fx, Fy, Fz, Mx, My, Mz] (default [0, 0, -1, 0, 0, 0]), payload = [m, cx, cy, cz],
+                                    #   band = [F0, F1, N] and damping [N s/m]: frf_peak's (default [1, 1000, 100], the model's)
     [optimizer]                     # method = "slsqp" or "trust-constr", starts = 1, max_iterations = 60, seed = 0;
                                     #   with pareto: population = 40, generations = 20
     [initial]                       # the first start's variables (default: the middle of their ranges)
@@ -44,6 +45,8 @@ Array = NDArray[np.float64]
 METHODS = ("slsqp", "trust-constr")
 MAX_WORKSPACE_POSES = 100_000
 """The most workspace poses a spec may ask for (each candidate evaluates them all)."""
+LOAD_KEYS = {"wrench", "payload", "band", "damping"}
+
 KEYS = {"template", "args", "variables", "workspace", "objective", "constraint", "load", "optimizer", "initial"}
 
 
@@ -84,7 +87,8 @@ class DesignSpec:
         objective: the index optimised, and whether it is maximised ("max") or minimised ("min").
         constraints: the [[constraint]] tables.
         wrench: the load the stiffness indices are taken under, W [N, N m].
-        payload: carried by the platform (f1, moving_mass), or None.
+        payload: carried by the platform (f1, frf_peak, moving_mass), or None.
+        band, damping: frf_peak's band (F0, F1 [Hz], N) and every leg's damping [N s/m] (None: the model's).
         method, starts, max_iterations, seed: the optimiser's settings.
         initial: the first start's variables.
         pareto: the indices of a multi-objective search (two or three), empty for one objective.
@@ -100,6 +104,8 @@ class DesignSpec:
     constraints: tuple[Constraint, ...] = ()
     wrench: Array = field(default_factory=lambda: np.array([0.0, 0.0, -1.0, 0.0, 0.0, 0.0]))
     payload: Payload | None = None
+    band: tuple[float, float, int] = (1.0, 1000.0, 100)
+    damping: float | None = None
     method: str = "slsqp"
     starts: int = 1
     max_iterations: int = 60
@@ -181,6 +187,9 @@ def read_spec(source: str | Path | Mapping[str, Any], seed: int | None = None) -
         if not match[0].lower <= value <= match[0].upper:
             raise InvalidInputError(f"{where}: [initial] {name} = {value:g} is outside its range [{match[0].lower:g}, {match[0].upper:g}]")
     load = _table(data, "load", where)
+    unknown = sorted(set(load) - LOAD_KEYS)
+    if unknown:
+        raise InvalidInputError(f"{where}: [load] {unknown[0]!r} is unknown; [load] has {', '.join(sorted(LOAD_KEYS))}")
     objective_table = _table(data, "objective", where)
     pareto = _pareto(objective_table, where)
     return DesignSpec(
@@ -192,6 +201,8 @@ def read_spec(source: str | Path | Mapping[str, Any], seed: int | None = None) -
         constraints=tuple(_constraint(c, i, where) for i, c in enumerate(_tables(data, "constraint", where), start=1)),
         wrench=_wrench(load.get("wrench", [0.0, 0.0, -1.0, 0.0, 0.0, 0.0]), where),
         payload=_payload(load.get("payload"), where),
+        band=_band(load.get("band", [1.0, 1000.0, 100]), where),
+        damping=None if "damping" not in load else _damping(load["damping"], where),
         method=method,
         starts=_count(optimizer.get("starts", 1), "[optimizer] starts", where, 1, 100),
         max_iterations=_count(optimizer.get("max_iterations", 60), "[optimizer] max_iterations", where, 1, 10_000),
@@ -334,6 +345,22 @@ def _wrench(value: object, where: str) -> Array:
     if not np.abs(w).max() > 0.0:
         raise InvalidInputError(f"{where}: [load] wrench must not be zero (the stiffness indices are taken under it)")
     return w
+
+
+def _band(value: object, where: str) -> tuple[float, float, int]:
+    if not isinstance(value, list) or len(value) != 3 or isinstance(value[2], bool) or not isinstance(value[2], int):
+        raise InvalidInputError(f"{where}: [load] band must be [F0, F1, N]: N frequencies from F0 to F1 [Hz]")
+    start, stop = (_number(v, "[load] band", where) for v in value[:2])
+    if not (0.0 < start <= stop) or not 1 <= value[2] <= 10_000:
+        raise InvalidInputError(f"{where}: [load] band needs 0 < F0 <= F1 [Hz] and N from 1 to 10000, got {value}")
+    return float(start), float(stop), int(value[2])
+
+
+def _damping(value: object, where: str) -> float:
+    number = _number(value, "[load] damping", where)
+    if not number >= 0.0:
+        raise InvalidInputError(f"{where}: [load] damping must be >= 0 [N s/m], got {number:g}")
+    return float(number)
 
 
 def _payload(value: object, where: str) -> Payload | None:

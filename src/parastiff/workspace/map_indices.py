@@ -30,6 +30,10 @@ is the one place where an index is added: write its function (N x 6 poses and th
   neutral axis, the leg's direction at home in the frame of the body it sits on [deg], 2n
   columns) and ``leg_clearance`` (the smallest distance between two legs' lines A_i B_i [m];
   legs that share a joint are not compared).
+- ``frf_peak``: the dynamic compliance's worst translational peak over a band [m/N]: the
+  largest singular value of G_tt(w) = ((K - w^2 M + j w C)^-1)_tt over the band's logarithmic
+  grid and the natural frequencies inside it (:mod:`parastiff.modes.frf_batch`), the legs'
+  damping the model's or ``MapLoad.damping``; at one frequency when the band has one.
 - ``moving_mass``: the mass the legs carry and move [kg]: every body of the model but the
   base, and the payload (the same at every pose).
 
@@ -71,6 +75,10 @@ class MapLoad:
     shared: dict[str, object] | None = None
     """Results several indices of one evaluation read (K of every pose, the legs' lines), kept
     here between them when given (a design evaluates a dozen indices on the same poses)."""
+    band: tuple[float, float, int] = (1.0, 1000.0, 100)
+    """``frf_peak``'s band: from F0 to F1 [Hz], N frequencies (logarithmic); N = 1 at F0 alone."""
+    damping: float | None = None
+    """``frf_peak``'s leg damping [N s/m] for every leg (None: the model's)."""
 
 
 @dataclass(frozen=True)
@@ -359,6 +367,15 @@ def _first_frequency(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arra
     return np.asarray(res.frequencies[:, 0]), np.asarray(res.status)
 
 
+def _frf_peak(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
+    """The largest translational compliance over the band [m/N] (:func:`parastiff.modes.frf_batch.compliance_peaks`)."""
+    from ..modes.frf_batch import compliance_peaks
+
+    start, stop, count = load.band
+    frequencies = np.array([start]) if count == 1 else np.geomspace(start, stop, count)
+    return compliance_peaks(mech, poses, frequencies, load.damping, load.payload)
+
+
 MAP_INDICES: dict[str, MapIndex] = {
     index.name: index
     for index in (
@@ -393,6 +410,7 @@ MAP_INDICES: dict[str, MapIndex] = {
         MapIndex("joint_angle", "largest joint deflection from its neutral axis [deg]", "deg", "min", _joint_angle),
         MapIndex("leg_clearance", "smallest distance between two legs [m]", "m", "max", _leg_clearance),
         MapIndex("moving_mass", "moving mass [kg]", "kg", "min", _moving_mass),
+        MapIndex("frf_peak", "largest translational compliance over the band [m/N]", "m/N", "min", _frf_peak),
     )
 }
 """Every index a map can draw, by name: add an index here (module docstring)."""

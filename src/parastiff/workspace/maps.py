@@ -180,10 +180,13 @@ def index_map(
     fixed: ArrayLike | None = None,
     gravity: object = None,
     payload: Any = None,
+    band: tuple[float, float, int] | None = None,
+    damping: float | None = None,
 ) -> WorkspaceMap:
     """The index ``index`` of :data:`.map_indices.MAP_INDICES` over a plane of poses (its values in the map's ``vwi`` field).
 
-    ``gravity`` (None, True or a vector [m/s^2]) and ``payload`` load the loaded indices.
+    ``gravity`` (None, True or a vector [m/s^2]) and ``payload`` load the loaded indices;
+    ``band`` (F0, F1, N [Hz]) and ``damping`` [N s/m] are ``frf_peak``'s (:class:`.map_indices.MapLoad`).
     """
     from .map_indices import MapLoad, worst_column
 
@@ -192,7 +195,8 @@ def index_map(
     base = mech.home_pose.as_vector() if fixed is None else finite_vector(fixed, 6, "fixed pose")
     grid = plane_grid(plane, base, ranges, map_steps(steps))
     poses = grid.poses()
-    values, status = worst_column(chosen, *chosen.evaluate(mech, poses, MapLoad(w, gravity, payload)))
+    load = MapLoad(w, gravity, payload, damping=damping) if band is None else MapLoad(w, gravity, payload, band=band, damping=damping)
+    values, status = worst_column(chosen, *chosen.evaluate(mech, poses, load))
     nu, nv = grid.shape
     (u_name, u), (v_name, v) = grid.axes
 

@@ -32,6 +32,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         metavar="FILE",
         help="write A, B, C, D (.npz): inputs the actuator forces then the wrench, outputs the leg stretches then the displacement",
     )
+    p.add_argument(
+        "--fe",
+        action="store_true",
+        help="also check the FRF (legs massless) against modal superposition on OpenSees's eigenvectors of the same model",
+    )
     p.set_defaults(handler=run)
 
 
@@ -67,10 +72,17 @@ def run(args: argparse.Namespace) -> int:
         from ...modes.plant import state_space
 
         written.append(state_space(cfg, response).save(Path(args.state_space)))
+    check = None
+    if args.fe:
+        from ...fe.frf import compare_frf
+
+        check = compare_frf(cfg, frequencies, damping, payload)
     if args.json:
         out = response.as_dict()
         out["model"] = mech.name
         out["files"] = [str(p) for p in written]
+        if check is not None:
+            out["fe"] = {"max_relative_error": check.error, "legs": "massless"}
         print(json.dumps(out, allow_nan=False))
     else:
         shown = ", ".join(f"{c:g}" for c in response.leg_damping)
@@ -80,4 +92,6 @@ def run(args: argparse.Namespace) -> int:
             print(f"  {f:12.6g}   zeta = {z:.4g}")
         for path in written:
             print(f"wrote {path}")
+        if check is not None:
+            print(f"FE check (legs massless, modal superposition on OpenSees's eigenvectors): max relative difference {check.error:.2e}")
     return 0

@@ -12,7 +12,7 @@ from ...conventions import POSE_UNITS as UNITS
 from ...errors import InvalidInputError
 from ...reports.jsonout import NO_REGULAR_POSE, ZERO_WRENCH_VWI, undefined
 from ..argparser import NumbersOption
-from ..parsing import parse_gravity, parse_number, parse_payload, parse_vector
+from ..parsing import parse_gravity, parse_number, parse_payload, parse_sampling, parse_vector
 from .common import add_model_argument, add_wrench_argument, load_model, print_json
 
 PROGRESS_FROM = 1_000_000
@@ -50,6 +50,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         help="with a loaded index: gravity [m/s^2] (default 0,0,-9.81)",
     )
     p.add_argument("--payload", action=NumbersOption, default=None, help="with a loaded index and --gravity: m,cx,cy,cz[,Ixx,...]")
+    p.add_argument(
+        "--band",
+        default=None,
+        metavar="F0:F1:N",
+        help="with --index frf_peak: the band [Hz], N frequencies from F0 to F1, logarithmic (default 1:1000:100; N = 1: at F0)",
+    )
+    p.add_argument("--damping", default=None, help="with --index frf_peak: every leg's axial damping [N s/m] (default: the model's)")
     p.add_argument("--out", default=None, help="output path without suffix (default: <model>_<plane>_map)")
     p.add_argument(
         "--unit", choices=("m", "mm"), default="m", help="display unit of the PNG (mm: lengths in mm, VWI in 1/mJ); files stay SI"
@@ -111,6 +118,8 @@ def run(args: argparse.Namespace) -> int:
     base = Path(args.out) if args.out else Path(f"{mech.name}_{args.plane}_map")
     _check_output_base(base)
     bar = ProgressBar(f"{mech.name} {args.plane} ") if show else None
+    if (args.band is not None or args.damping is not None) and args.index != "frf_peak":
+        raise InvalidInputError("--band and --damping are --index frf_peak's")
     if args.index == "vwi" and args.gravity is None and args.payload is None:
         m = vwi_map(mech, args.plane, ranges, steps, wrench, fixed=fixed, progress=bar)
     else:
@@ -156,11 +165,17 @@ def _index_map(mech: Any, args: argparse.Namespace, ranges: list[float], steps: 
     if args.index == "vwi":
         raise InvalidInputError("--gravity and --payload load the loaded indices only: add --index safety_factor or stiffness_change")
     gravity = parse_gravity(args.gravity)
-    payload = parse_payload(args.payload, gravity, needs_gravity=args.index != "f1")
-    if args.index == "f1":
+    payload = parse_payload(args.payload, gravity, needs_gravity=args.index not in ("f1", "frf_peak"))
+    if args.index in ("f1", "frf_peak"):
         if args.gravity is not None:
-            raise InvalidInputError("--index f1 takes --payload (its mass) but not --gravity: the batched frequencies use the unloaded K")
-        return index_map(mech, args.index, args.plane, ranges, steps, wrench, fixed=fixed, gravity=None, payload=payload)
+            raise InvalidInputError(
+                f"--index {args.index} takes --payload (its mass) but not --gravity: the batched frequencies use the unloaded K"
+            )
+        band = None if args.band is None else parse_sampling(args.band, "--band", ("F0", "F1", "N"), "1:1000:100", 1, 10_000)
+        if band is not None and not band[0] > 0.0:
+            raise InvalidInputError(f"--band F0 must be > 0 [Hz], got {band[0]:g}")
+        damping = None if args.damping is None else parse_number(args.damping, "--damping")
+        return index_map(mech, args.index, args.plane, ranges, steps, wrench, fixed=fixed, payload=payload, band=band, damping=damping)
     return index_map(mech, args.index, args.plane, ranges, steps, wrench, fixed=fixed, gravity=gravity, payload=payload)
 
 
