@@ -13,6 +13,7 @@ import pytest
 
 import parastiff
 from parastiff.cli.main import main
+from parastiff.errors import InvalidInputError
 from parastiff.importing.load import load_mechanism_from_string
 from parastiff.modes.frf import frequency_response
 from parastiff.payload import Payload
@@ -165,6 +166,24 @@ def test_the_models_damping_is_read_from_either_file_form_and_used_unless_overri
     assert [limb.damping for limb in parastiff.load(tmp_path / "normalised.urdf").limbs] == [250.0] * 6
 
 
+HADIYD = Path(__file__).parent / "data" / "third_party" / "hadiyd_stewart_sdf" / "stewart_sdf.sdf"
+
+
+def test_a_prismatic_joints_damping_in_a_public_sdf_is_its_legs_axial_damping(tmp_path):
+    # HadiYd/stewart_platform_learning: every piston's <axis><dynamics><damping>3</damping> (SDFormat: N s/m on a
+    # prismatic axis), through the SDF's URDF (<dynamics damping>) and Pinocchio's model.damping
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        mech = parastiff.load(HADIYD)
+    assert [limb.damping for limb in mech.limbs] == [3.0] * 6
+    text = (MODELS / "paper_6sps.urdf").read_text(encoding="utf-8")
+    damped = text.replace('type="prismatic">', 'type="prismatic">\n    <dynamics damping="40"/>')
+    assert damped.count("<dynamics") == 6
+    assert [limb.damping for limb in load_mechanism_from_string(damped).limbs] == [40.0] * 6
+    first = damped.replace("  </limb>", '    <damping axial="7"/>\n  </limb>', 1)  # a limb's own damping comes first
+    assert [limb.damping for limb in load_mechanism_from_string(first).limbs] == [7.0] + [40.0] * 5
+
+
 @pytest.mark.parametrize(
     ("damping", "message"),
     [('<damping axial="-3"/>', "must be a finite damping >= 0"), ('<damping axial="3" lateral="1"/>', "its one attribute axial")],
@@ -208,3 +227,18 @@ def test_transmissibility_is_one_at_rest_and_the_vertical_axis_is_the_textbook_i
     for f, row in zip(FREQUENCIES, t, strict=True):
         w = 2 * math.pi * f
         assert row[2, 2] == pytest.approx((k + 1j * w * c) / (k - w**2 * m + 1j * w * c), rel=RELATIVE)
+
+
+def test_modal_damping_ratios_add_exactly_to_each_modes_ratio():
+    # C_m = M Phi diag(2 zeta omega) Phi^T M is diagonal in the mass-normalised modes: Phi^T C_m Phi = diag(2 zeta omega),
+    # so each mode's ratio grows by exactly its zeta (to rounding, 1e-9 of the ratio)
+    cfg = parastiff.load("hexapod_6ups").at([0.01, -0.02, 0.44, 0.02, -0.01, 0.03])
+    zeta = np.array([0.01, 0.02, 0.03, 0.04, 0.05, 0.06])
+    plain = frequency_response(cfg, FREQUENCIES, 200.0)
+    added = frequency_response(cfg, FREQUENCIES, 200.0, modal_damping=zeta)
+    np.testing.assert_allclose(added.damping_ratios - plain.damping_ratios, zeta, rtol=1e-9)
+    alone = frequency_response(cfg, FREQUENCIES, 0.0, modal_damping=0.02)  # undamped legs: the classic modal FRF
+    np.testing.assert_allclose(alone.damping_ratios, 0.02, rtol=1e-9)
+    with pytest.raises(InvalidInputError, match="one or six finite numbers"):
+        frequency_response(cfg, FREQUENCIES, 0.0, modal_damping=[0.1, 0.2])
+    assert main(["frf", "hexapod_6ups", "--modal-damping", "0.02", "--freq", "10:1000:5", "--json"]) == 0

@@ -291,6 +291,8 @@ def _urdf(
                 "limit",
                 {"lower": f"{lower:.17g}", "upper": f"{upper:.17g}", "effort": f"{effort:.17g}", "velocity": f"{velocity:.17g}"},
             )
+            if limit.damping is not None and limit.damping > 0.0:  # viscous damping [N s/m, N m s/rad]: URDF's <dynamics>
+                SubElement(el, "dynamics", {"damping": f"{limit.damping:.17g}"})
             current, current_frame = following, at
         if not direct:
             joint(f"{edge.joint.name}__offset", "fixed", current, edge.child, offset)

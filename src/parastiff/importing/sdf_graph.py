@@ -63,12 +63,13 @@ Matrix = NDArray[np.float64]
 
 @dataclass(frozen=True)
 class AxisLimit:
-    """An axis's ``<limit>``: bounds [rad or m], effort [N m or N] and velocity; None where the file gives none."""
+    """An axis's ``<limit>``: bounds [rad or m], effort [N m or N] and velocity, and its ``<dynamics><damping>`` [N s/m or N m s/rad]; None where the file gives none."""
 
     lower: float | None = None
     upper: float | None = None
     effort: float | None = None
     velocity: float | None = None
+    damping: float | None = None
 
 
 @dataclass(frozen=True)
@@ -569,12 +570,15 @@ def _flag_attribute(text: str | None) -> bool:
 
 
 def _limit(axis: Element | None, where: str) -> AxisLimit:
-    """An axis's ``<limit>``; empty elements (``<effort/>``) are left out, as SDFormat does."""
+    """An axis's ``<limit>`` and viscous damping; empty elements (``<effort/>``, ``<damping/>``) are left out, as SDFormat does."""
     limit = axis.find("limit") if axis is not None else None
+    dynamics = axis.find("dynamics") if axis is not None else None
+    damping_text = _text(dynamics.find("damping")) if dynamics is not None else None
+    damping = _numbers(damping_text, 1, f"{where} <dynamics><damping>", "a number")[0] if damping_text else None
     if limit is None:
-        return AxisLimit()
+        return AxisLimit(damping=damping)
     values: dict[str, float | None] = {}
     for key in ("lower", "upper", "effort", "velocity"):
         text = _text(limit.find(key))
         values[key] = _numbers(text, 1, f"{where} <limit><{key}>", "a number")[0] if text else None
-    return AxisLimit(**values)
+    return AxisLimit(**values, damping=damping)

@@ -331,9 +331,21 @@ def _limb(model, data, spec: LimbSpec, extension, closure_order, platform_joint,
         platform_cone=spec.platform_cone,
         actuator=actuator,
         actuator_stiffness=spec.actuator_stiffness,
-        damping=spec.damping,
+        damping=spec.damping if spec.damping is not None else _joint_damping(model, actuator),
     )
     return limb, (end_joint, end_local), rod_start
+
+
+def _joint_damping(model: pin.Model, actuator: int | None) -> float | None:
+    """The URDF ``<dynamics damping>`` [N s/m] of a leg's prismatic actuator, where the file gives one (> 0), else None.
+
+    A limb's own ``<damping axial>`` (or its sidecar's ``damping``) comes first; a revolute
+    joint's damping (a crank's, a passive joint's) is not read.
+    """
+    if actuator is None or joint_kind(model, actuator) != "P":
+        return None
+    value = float(model.damping[model.joints[actuator].idx_v])
+    return value if value > 0.0 else None
 
 
 def _check_section(limb: Limb, extension: ModelExtension, source: str) -> None:

@@ -114,10 +114,14 @@ def frequency_response(
     leg_damping: ArrayLike | None = None,
     payload: Payload | None = None,
     leg_inertia: bool = True,
+    modal_damping: ArrayLike | None = None,
 ) -> FrequencyResponse:
     """G at ``frequencies`` [Hz] with every leg's axial damping ``leg_damping`` [N s/m] (None: the model's; module docstring).
 
     ``leg_inertia=False`` takes the legs massless (M the platform's and the payload's alone).
+    ``modal_damping``: damping ratios added to the modes (one for all, or six, ascending
+    frequency): C += M Phi diag(2 zeta_r omega_r) Phi^T M with Phi mass-normalised, which adds
+    exactly zeta_r to mode r's ratio (the structure's own damping, beside the legs').
 
     Raises:
         InvalidInputError: frequencies not finite and >= 0, or a bad damping (:func:`damping_matrix`).
@@ -129,6 +133,8 @@ def frequency_response(
     k = cfg.stiffness_matrix
     m = mass_matrix(cfg, payload, leg_inertia).matrix
     c = damping_matrix(cfg, leg_damping)
+    if modal_damping is not None:
+        c = c + modal_damping_matrix(k, m, modal_damping)
     omega = 2.0 * np.pi * f
     dynamic = k[None] - (omega**2)[:, None, None] * m[None] + 1j * omega[:, None, None] * c[None]
     compliance = np.asarray(np.linalg.solve(dynamic, np.broadcast_to(np.eye(6, dtype=np.complex128), dynamic.shape)), dtype=np.complex128)
@@ -148,6 +154,25 @@ def frequency_response(
         read_only(c),
         read_only(np.array(damping_each)),
     )
+
+
+def modal_damping_matrix(k: Matrix, m: Matrix, ratios: ArrayLike) -> Matrix:
+    """M Phi diag(2 zeta_r omega_r) Phi^T M (6 x 6): the damping whose modal ratios are ``ratios`` (one, or six by ascending frequency).
+
+    Raises:
+        InvalidInputError: ratios that are not one or six finite numbers >= 0.
+
+    """
+    zeta = np.asarray(ratios, dtype=np.float64).ravel()
+    if zeta.size == 1:
+        zeta = np.full(6, zeta[0])
+    if zeta.size != 6 or not np.isfinite(zeta).all() or (zeta < 0.0).any():
+        raise InvalidInputError(f"modal damping ratios must be one or six finite numbers >= 0, got {zeta[:8].tolist()}")
+    squared, shapes = generalized_modes(k, m)
+    omega = np.sqrt(np.maximum(squared, 0.0))
+    mp = m @ shapes
+    out = (mp * (2.0 * zeta * omega)[None, :]) @ mp.T
+    return np.asarray(0.5 * (out + out.T), dtype=np.float64)
 
 
 def log_frequencies(start: float, stop: float, count: int) -> Vector:

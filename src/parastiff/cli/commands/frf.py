@@ -22,6 +22,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         default=None,
         help="every leg's axial damping [N s/m], one number or one a leg (default: the model's, 0 where it gives none)",
     )
+    p.add_argument(
+        "--modal-damping",
+        default=None,
+        metavar="ZETA",
+        help="damping ratios added to the modes, one or six (ascending frequency): the structure's own damping beside the legs'",
+    )
     p.add_argument("--freq", default="1:1000:200", help="F0:F1:N, N frequencies from F0 to F1 [Hz], logarithmic (default 1:1000:200)")
     p.add_argument("--payload", default=None, help="m,cx,cy,cz[,Ixx,Iyy,Izz,Ixy,Ixz,Iyz]: a payload [kg; m; kg m^2] (its mass)")
     p.add_argument("--json", action="store_true", help="print frequencies, compliance_re, compliance_im (N x 6 x 6, SI) and modes")
@@ -60,7 +66,11 @@ def run(args: argparse.Namespace) -> int:
     pose = None if args.pose is None else parse_pose(args.pose)
     mech = load_model(args)
     cfg = configuration_at(mech, pose)
-    response = frequency_response(cfg, frequencies, damping, payload)
+    modal = None
+    if args.modal_damping is not None:
+        parts = str(args.modal_damping).split(",")
+        modal = parse_vector(args.modal_damping, len(parts), "--modal-damping")
+    response = frequency_response(cfg, frequencies, damping, payload, modal_damping=modal)
     written: list[Path] = []
     if args.out:
         from ...workspace.frf_plot import save_frf
