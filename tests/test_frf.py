@@ -242,3 +242,23 @@ def test_modal_damping_ratios_add_exactly_to_each_modes_ratio():
     with pytest.raises(InvalidInputError, match="one or six finite numbers"):
         frequency_response(cfg, FREQUENCIES, 0.0, modal_damping=[0.1, 0.2])
     assert main(["frf", "hexapod_6ups", "--modal-damping", "0.02", "--freq", "10:1000:5", "--json"]) == 0
+
+
+def test_a_flexure_strut_is_damped_and_driven_along_its_line():
+    # the precision hexapod's legs transmit several wrenches (flexure joints): C = sum c_i l_i l_i^T and W's columns
+    # are the struts' own unit lines A_i -> B_i about P, built here from the configuration's joint centres
+    from parastiff.modes.frf import damping_matrix
+    from parastiff.modes.plant import actuator_wrenches
+
+    cfg = parastiff.load("precision_hexapod").at([0.002, -0.001, 0.2, 0.01, 0.0, -0.02])
+    p = np.asarray(cfg.reference_point)
+    lines = []
+    for limb in cfg.limbs:
+        s = (limb.platform_point - limb.base_point) / np.linalg.norm(limb.platform_point - limb.base_point)
+        lines.append(np.r_[s, np.cross(limb.platform_point - p, s)])
+    lines = np.array(lines)
+    c = np.linspace(100.0, 350.0, 6)
+    np.testing.assert_allclose(damping_matrix(cfg, c), (lines.T * c) @ lines, rtol=0, atol=1e-12 * c.max())
+    np.testing.assert_allclose(actuator_wrenches(cfg), lines.T, rtol=0, atol=1e-15)
+    response = frequency_response(cfg, np.geomspace(20.0, 2000.0, 200), c)
+    assert (-np.diagonal(response.compliance, axis1=1, axis2=2).imag >= 0.0).all()  # passive

@@ -16,6 +16,7 @@ the modes, as for proportional damping).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -77,9 +78,11 @@ def model_damping(cfg: Configuration) -> Vector:
 def damping_matrix(cfg: Configuration, leg_damping: ArrayLike | None = None) -> Matrix:
     """C = sum_i c_i w_i w_i^T (6 x 6) for every leg's axial damping c_i [N s/m] (one number: every leg's; None: the model's).
 
+    A leg that transmits several wrenches (flexure joints) is damped along its strut, the line
+    A_i B_i (its joints' bending and torsion damping is not modelled).
+
     Raises:
-        InvalidInputError: a negative or non-finite damping, a count that is not the legs', or a
-            leg that transmits several wrenches (its bending and torsion damping is not modelled).
+        InvalidInputError: a negative or non-finite damping, or a count that is not the legs'.
 
     """
     n = len(cfg.mechanism.limbs)
@@ -90,14 +93,23 @@ def damping_matrix(cfg: Configuration, leg_damping: ArrayLike | None = None) -> 
         )
     out = np.zeros((6, 6))
     for limb_set in cfg.limb_sets:
-        if limb_set.wrench_systems.shape[2] != 1:
-            names = ", ".join(limb_set.names[:3])
-            raise InvalidInputError(
-                f"{cfg.mechanism.name}: legs {names} transmit several wrenches: their damping beyond the axial is not modelled"
-            )
-        w = limb_set.wrench_systems[:, :, 0]
+        if limb_set.wrench_systems.shape[2] == 1:
+            w = limb_set.wrench_systems[:, :, 0]
+        else:  # a leg of several wrenches (flexure joints): its damper acts along its strut, the line A_i B_i
+            w = strut_lines(cfg, limb_set.indices)
         out += (w.T * c[list(limb_set.indices)]) @ w
     return 0.5 * (out + out.T)
+
+
+def strut_lines(cfg: Configuration, indices: Sequence[int]) -> Matrix:
+    """The unit line wrenches along A_i -> B_i about P of the legs ``indices`` (m x 6: (s; (B - P) x s)): where a strut's damper and actuator act."""
+    p = np.asarray(cfg.reference_point, dtype=np.float64)
+    rows = []
+    for i in indices:
+        a, b = np.asarray(cfg.limbs[i].base_point), np.asarray(cfg.limbs[i].platform_point)
+        s = (b - a) / np.linalg.norm(b - a)
+        rows.append(np.concatenate([s, np.cross(b - p, s)]))
+    return np.array(rows)
 
 
 def _per_leg(cfg: Configuration, leg_damping: ArrayLike | None) -> Vector:

@@ -24,8 +24,6 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import InvalidInputError
-
 if TYPE_CHECKING:
     from ..kinematics.configuration import Configuration
     from .frf import FrequencyResponse
@@ -36,18 +34,18 @@ Matrix = NDArray[np.float64]
 def actuator_wrenches(cfg: Configuration) -> Matrix:
     """W (6 x n): every leg's wrench of a unit actuator force, in the mechanism's limb order.
 
-    Raises:
-        InvalidInputError: a leg that transmits several wrenches (no single actuator wrench).
-
+    A leg that transmits several wrenches (flexure joints) is driven along its strut, the line
+    A_i B_i (:func:`.frf.strut_lines`): its actuator in series with the strut.
     """
+    from .frf import strut_lines
+
     n = len(cfg.mechanism.limbs)
     out = np.zeros((6, n))
     for limb_set in cfg.limb_sets:
         if limb_set.wrench_systems.shape[2] != 1:
-            raise InvalidInputError(
-                f"{cfg.mechanism.name}: legs {', '.join(limb_set.names[:3])} transmit several wrenches: no one actuator wrench"
-            )
-        out[:, list(limb_set.indices)] = limb_set.wrench_systems[:, :, 0].T
+            out[:, list(limb_set.indices)] = strut_lines(cfg, limb_set.indices).T
+        else:
+            out[:, list(limb_set.indices)] = limb_set.wrench_systems[:, :, 0].T
     return out
 
 
