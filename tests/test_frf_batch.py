@@ -147,3 +147,16 @@ def test_the_frf_command_reports_the_fe_check(capsys):
     assert main(["frf", "paper_6sps", "--damping", "300", "--freq", "100:3000:50", "--fe", "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["fe"]["max_relative_error"] < 1e-6 and out["fe"]["legs"] == "massless"
+
+
+def test_openseess_newmark_transient_converges_to_the_exact_response_at_second_order():
+    # From rest under F sin(w t) near the first modes (600 Hz; paper_6sps's lowest are 876 Hz at home), OpenSees's
+    # average-acceleration Newmark against the exact solution x_p + e^{At}(x0 - x_p(0)): its error is the integrator's
+    # alone, a quarter each time dt halves (measured 4.01, 4.00), down to 1.1e-3 at 1600 steps of 6.25 us
+    pytest.importorskip("openseespy")
+    from parastiff.fe.transient import compare_transient
+
+    cfg = parastiff.load("paper_6sps").at(poses_of(parastiff.load("paper_6sps"), 1, 9)[0])
+    check = compare_transient(cfg, [1000.0, 500.0, 2000.0, 5.0, 0.0, 0.0], 600.0, 0.01, (400, 800, 1600), 2000.0, PAYLOAD)
+    assert all(abs(r - 4.0) < 0.2 for r in check.ratios), check.ratios
+    assert check.errors[-1] < 5e-3
