@@ -262,3 +262,46 @@ def test_a_flexure_strut_is_damped_and_driven_along_its_line():
     np.testing.assert_allclose(actuator_wrenches(cfg), lines.T, rtol=0, atol=1e-15)
     response = frequency_response(cfg, np.geomspace(20.0, 2000.0, 200), c)
     assert (-np.diagonal(response.compliance, axis1=1, axis2=2).imag >= 0.0).all()  # passive
+
+
+def test_the_damping_of_the_legs_revolute_joints_enters_through_their_rates():
+    # hexapod_6ups with every U joint's two revolutes damped (URDF <dynamics damping="0.8"> [N m s/rad]): C_q = V^T D V
+    # against the test's own joint rates, central differences of the closed loop's joint angles along each unit twist
+    # (the pose moved by exp(+-eps [w]) and +-eps v): the UPS legs have no idle freedom, so the map is exact; 1e-6
+    # relative (the differences' eps^2 error)
+    from scipy.spatial.transform import Rotation
+
+    from parastiff.kinematics.joints import joint_kind
+    from parastiff.modes.frf import joint_damping_matrix
+    from parastiff.modes.mass_matrix import mass_matrix
+
+    text = (MODELS / "hexapod_6ups.urdf").read_text(encoding="utf-8")
+    damped = text.replace('type="revolute">', 'type="revolute">\n    <dynamics damping="0.8"/>')
+    mech = load_mechanism_from_string(damped)
+    pose = np.asarray(mech.home_pose.as_vector()) + np.array([0.01, -0.02, 0.01, 0.03, -0.02, 0.04])
+    cfg = mech.at(pose)
+    model = mech.model
+    revolute = [model.joints[j].idx_q for limb in mech.limbs for j in limb.joint_ids if joint_kind(model, j) == "R"]
+    assert len(revolute) == 12 and np.allclose(
+        model.damping[[model.joints[j].idx_v for limb in mech.limbs for j in limb.joint_ids if joint_kind(model, j) == "R"]], 0.8
+    )
+    eps = 1e-6
+    rates = np.zeros((len(revolute), 6))
+    r0 = Rotation.from_euler("xyz", pose[3:])  # URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll)
+    for j in range(6):
+        q = []
+        for sign in (1.0, -1.0):
+            twist = np.zeros(6)
+            twist[j] = sign * eps
+            moved = np.concatenate([pose[:3] + twist[:3], (Rotation.from_rotvec(twist[3:]) * r0).as_euler("xyz")])
+            q.append(np.array(mech.at(moved).q)[revolute])
+        rates[:, j] = (q[0] - q[1]) / (2 * eps)
+    own = 0.8 * rates.T @ rates
+    ours = joint_damping_matrix(cfg, mass_matrix(cfg).joint_rates)
+    np.testing.assert_allclose(ours, own, rtol=0, atol=1e-6 * np.abs(own).max())
+    response = frequency_response(cfg, FREQUENCIES, 0.0)
+    np.testing.assert_allclose(response.damping, ours, rtol=0, atol=1e-12 * np.abs(own).max())  # the FRF's whole C
+    with pytest.raises(InvalidInputError, match="frf_peak takes the legs' axial damping only"):
+        from parastiff.modes.frf_batch import compliance_peaks
+
+        compliance_peaks(mech, pose[None], np.array([10.0]), 100.0)

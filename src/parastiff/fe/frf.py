@@ -48,9 +48,15 @@ def rigid_spatial_inertia(mass: float, centre: ArrayLike, inertia: ArrayLike, po
 
 
 def fe_compliance(
-    cfg: Configuration, frequencies: ArrayLike, leg_damping: ArrayLike | None = None, payload: Payload | None = None
+    cfg: Configuration,
+    frequencies: ArrayLike,
+    leg_damping: ArrayLike | None = None,
+    payload: Payload | None = None,
+    damping: Matrix | None = None,
 ) -> NDArray[np.complex128]:
     """G at ``frequencies`` [Hz] (F x 6 x 6) by modal superposition on the FE model's eigenvectors (module docstring).
+
+    ``damping``: C (6 x 6) instead of the legs' axial damping (the analytic FRF's whole C, its joints' included).
 
     Raises:
         FEAnalysisError: the eigen solve fails.
@@ -63,7 +69,8 @@ def fe_compliance(
     m = rigid_spatial_inertia(body.mass, body.centre, body.inertia, cfg.reference_point)
     phi = modes.shapes / np.sqrt(np.einsum("ir,ij,jr->r", modes.shapes, m, modes.shapes))[None, :]
     gram = phi.T @ m @ phi
-    modal_damping = phi.T @ damping_matrix(cfg, leg_damping) @ phi
+    c = damping_matrix(cfg, leg_damping) if damping is None else np.asarray(damping, dtype=np.float64)
+    modal_damping = phi.T @ c @ phi
     omega_r = 2.0 * np.pi * modes.frequencies
     modal_stiffness = gram * (omega_r**2)[None, :]
     modal_stiffness = 0.5 * (modal_stiffness + modal_stiffness.T)
@@ -103,5 +110,5 @@ def compare_frf(
 ) -> FRFComparison:
     """The analytic FRF with massless legs against :func:`fe_compliance` at ``frequencies`` [Hz]."""
     f = np.asarray(frequencies, dtype=np.float64).ravel()
-    analytic = frequency_response(cfg, f, leg_damping, payload, leg_inertia=False).compliance
-    return FRFComparison(f, analytic, fe_compliance(cfg, f, leg_damping, payload))
+    response = frequency_response(cfg, f, leg_damping, payload, leg_inertia=False)
+    return FRFComparison(f, response.compliance, fe_compliance(cfg, f, leg_damping, payload, np.asarray(response.damping)))

@@ -2,7 +2,8 @@
 
 K is the paper's stiffness (unloaded), M the platform's mass matrix on its legs
 (:mod:`.mass_matrix`, payload included), both about P in base axes, and C the legs' viscous
-damping on the same wrench systems as K: a leg of one wrench w_i (a line wrench, or a
+damping on the same wrench systems as K (plus the URDF ``<dynamics damping>`` of the legs'
+revolute joints through their rates, :func:`joint_damping_matrix`): a leg of one wrench w_i (a line wrench, or a
 general leg's actuation wrench of a unit actuator force) with axial damping c_i [N s/m]
 along its actuator contributes C_i = c_i w_i w_i^T, as its stiffness contributes
 k_i w_i w_i^T. G maps a harmonic wrench F e^{j w t} (N; N m) at P to the platform's
@@ -143,8 +144,11 @@ def frequency_response(
     if f.size == 0 or not np.isfinite(f).all() or (f < 0.0).any():
         raise InvalidInputError("frequencies must be finite numbers >= 0 [Hz]")
     k = cfg.stiffness_matrix
-    m = mass_matrix(cfg, payload, leg_inertia).matrix
+    inertia = mass_matrix(cfg, payload, leg_inertia)
+    m = inertia.matrix
     c = damping_matrix(cfg, leg_damping)
+    if inertia.joint_rates is not None:
+        c = c + joint_damping_matrix(cfg, inertia.joint_rates)
     if modal_damping is not None:
         c = c + modal_damping_matrix(k, m, modal_damping)
     omega = 2.0 * np.pi * f
@@ -166,6 +170,38 @@ def frequency_response(
         read_only(c),
         read_only(np.array(damping_each)),
     )
+
+
+def revolute_damping(cfg: Configuration) -> NDArray[np.float64]:
+    """The URDF ``<dynamics damping>`` of every tree velocity that is a leg's revolute joint [N m s/rad] (nv; 0 elsewhere).
+
+    A leg's prismatic actuator's damping is its axial damping (:func:`model_damping`), not counted here.
+    """
+    from ..kinematics.joints import joint_kind
+
+    mech = cfg.mechanism
+    model = mech.model
+    out = np.zeros(model.nv)
+    for limb in mech.limbs:
+        for j in limb.joint_ids:
+            if joint_kind(model, j) == "R":
+                out[model.joints[j].idx_v] = float(model.damping[model.joints[j].idx_v])
+    return out
+
+
+def joint_damping_matrix(cfg: Configuration, joint_rates: Matrix) -> Matrix:
+    """C_q = V^T D V (6 x 6): the legs' revolute joints' viscous damping D through the joint rates V per platform twist.
+
+    V is :attr:`.mass_matrix.MassMatrix.joint_rates` (an idle freedom, an SPS leg's spin,
+    follows the platform at least kinetic energy, as M_x takes it). Zero when no revolute
+    joint is damped.
+    """
+    d = revolute_damping(cfg)
+    if not d.any():
+        return np.zeros((6, 6))
+    v = np.asarray(joint_rates, dtype=np.float64)
+    out = v.T @ (d[:, None] * v)
+    return np.asarray(0.5 * (out + out.T), dtype=np.float64)
 
 
 def modal_damping_matrix(k: Matrix, m: Matrix, ratios: ArrayLike) -> Matrix:

@@ -60,6 +60,20 @@ def leg_damping_of(mech: Mechanism, damping: float | None) -> Array:
     return c
 
 
+def _refuse_joint_damping(mech: Mechanism) -> None:
+    """The batch takes the legs' axial damping only: refuse a model that damps a leg's revolute joint."""
+    from ..kinematics.joints import joint_kind
+
+    model = mech.model
+    for limb in mech.limbs:
+        for j in limb.joint_ids:
+            if joint_kind(model, j) == "R" and float(model.damping[model.joints[j].idx_v]) > 0.0:
+                raise InvalidInputError(
+                    f"{mech.name}: joint {model.names[j]} of limb {limb.name} has <dynamics damping>: frf_peak takes the legs' "
+                    "axial damping only; use parastiff frf at a pose (it adds the revolute joints' damping)"
+                )
+
+
 def damping_matrices(mech: Mechanism, poses: Array, leg_damping: Array) -> Array:
     """C = sum_i c_i w_i w_i^T at every pose (N x 6 x 6 [N s/m, N s, N m s]), w_i the unit line of leg i about P."""
     from ..batch.kernels.rotations import rpy_matrices
@@ -91,6 +105,7 @@ def compliance_peaks(
     if f.size == 0 or not np.isfinite(f).all() or (f <= 0.0).any():
         raise InvalidInputError("the band's frequencies must be finite and > 0 [Hz]")
     c = leg_damping_of(mech, damping)
+    _refuse_joint_damping(mech)
     modes = mech.frequencies_many(poses, payload=payload)
     status = np.array(modes.status)
     peaks = np.full(status.shape[0], np.nan)

@@ -91,6 +91,8 @@ class MassMatrix:
         limbs: what each limb's mass moves with.
         closure_freedoms: dimension of the closure-respecting velocities (6 plus the idle freedoms).
         idle_freedoms: how many were condensed (an SPS leg's spin: one each).
+        joint_rates: the tree's joint velocities per unit platform twist (nv x 6), the idle
+            freedoms following it at least kinetic energy (as M_x takes them); None when not kept.
 
     """
 
@@ -99,6 +101,7 @@ class MassMatrix:
     limbs: tuple[LimbMass, ...]
     closure_freedoms: int
     idle_freedoms: int
+    joint_rates: Matrix | None = None
 
     @property
     def leg_mass(self) -> float:
@@ -151,12 +154,14 @@ def mass_matrix(cfg: Configuration, payload: Payload | None = None, leg_inertia:
     h = basis.T @ h @ basis
     h = 0.5 * (h + h.T)
     m_x = schur_complement(h, 6)
+    following = idle @ idle_response(h, 6)  # the idle coordinates per unit twist, at least kinetic energy
     record = MassMatrix(
         matrix=read_only(m_x),
         platform_mass=float(model.inertias[model.frames[mech.platform_frame_id].parentJoint].mass),
         limbs=tuple(_limb_mass(model, limb) for limb in mech.limbs),
         closure_freedoms=int(free.shape[1]),
         idle_freedoms=int(idle.shape[1]),
+        joint_rates=read_only((free @ (particular + following))[: model.nv]),
     )
     require_positive_definite(mech, model, record, cfg.mechanism.characteristic_length)
     return record
@@ -177,6 +182,17 @@ def schur_complement(h: Matrix, k: int) -> Matrix:
     projected = b @ vectors[:, keep]
     out = a - (projected / values[keep]) @ projected.T
     return 0.5 * (out + out.T)
+
+
+def idle_response(h: Matrix, k: int) -> Matrix:
+    """-H_bb^+ H_ba: the coordinates b per unit of the first ``k`` at least kinetic energy (the pseudo-inverse of :func:`schur_complement`)."""
+    b, c = h[:k, k:], h[k:, k:]
+    if c.shape[0] == 0:
+        return np.zeros((0, k))
+    values, vectors = np.linalg.eigh(c)
+    scale = max(float(np.abs(np.linalg.eigvalsh(h)).max()), 1e-300)
+    keep = values > INERTIA_TOLERANCE * scale
+    return np.asarray(-(vectors[:, keep] / values[keep]) @ (vectors[:, keep].T @ b.T), dtype=np.float64)
 
 
 def require_positive_definite(mech: Mechanism, model: pin.Model, record: MassMatrix, length: float) -> None:
