@@ -6,7 +6,8 @@ Single pose: ``mech.at(pose)`` then ``cfg.analyze(W)`` (the stiffness), against
 ``mech.at(pose)`` then ``cfg.modes()`` (M_x by Pinocchio's CRBA on the closure null
 space, K, the generalized eigenproblem, leg energy shares). Batched:
 ``mech.analyze_many(poses, W, stiffness=True)`` against ``mech.frequencies_many(poses)``
-(the same K plus M_x by the legs' products of exponentials and a stacked eigensolve).
+(the same K plus M_x by the legs' products of exponentials and a stacked eigensolve), in numpy
+and compiled (batch/kernels/compiled_modes.py, numba's threads).
 Medians over ``--repeat`` runs with their spread; the machine may be shared.
 Numbers measured on the project's machine are in docs/modes.md.
 """
@@ -58,7 +59,8 @@ def main() -> None:
         ("single pose: at + analyze (stiffness)", lambda: [mech.at(p).analyze(wrench) for p in single], len(single)),
         ("single pose: at + modes", lambda: [mech.at(p).modes() for p in single], len(single)),
         ("batched: analyze_many(stiffness=True)", lambda: mech.analyze_many(batch, wrench, stiffness=True), len(batch)),
-        ("batched: frequencies_many", lambda: mech.frequencies_many(batch), len(batch)),
+        ("batched: frequencies_many (numpy)", lambda: mech.frequencies_many(batch, backend="numpy"), len(batch)),
+        ("batched: frequencies_many (compiled)", lambda: mech.frequencies_many(batch), len(batch)),
     ]
     for label, call, count in rows:
         median, low, high = timed(call, args.repeat)
