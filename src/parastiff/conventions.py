@@ -41,3 +41,10 @@ __all__ = ["CLOSURE_TOLERANCE", "LENGTH_TOLERANCE", "MAX_CONDITION", "PLANES", "
 
 TWO_FORCE_TYPES = ("US", "UPS", "SS", "SPS")
 """Limb types with ideal U or S joints at both ends: each transmits one force along A_i B_i."""
+
+
+REVOLUTE_KINDS = ("JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned")
+"""Pinocchio's 1-DOF revolute joint models (``JointModel.shortname()``) a limb takes."""
+
+PRISMATIC_KINDS = ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned")
+"""Pinocchio's 1-DOF prismatic joint models a limb takes."""

@@ -14,7 +14,7 @@ from .kernels.status import OK, SINGULAR, UNREACHABLE
 Array = NDArray[np.float64]
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, repr=False)
 class StiffnessBatchResult:
     """Stiffness of N poses under one wrench.
 
@@ -57,6 +57,35 @@ class StiffnessBatchResult:
     def ok(self) -> NDArray[np.bool_]:
         """Mask of reachable, regular poses."""
         return self.status == OK
+
+    def __repr__(self) -> str:
+        """One line: how many poses, how many analysed, the VWI's range."""
+        from ..display import short_repr
+
+        vwi = self.vwi[self.ok]
+        return short_repr(
+            "StiffnessBatchResult",
+            poses=len(self.status),
+            ok=int(self.ok.sum()),
+            vwi_min=float(vwi.min()) if vwi.size else float("nan"),
+            vwi_max=float(vwi.max()) if vwi.size else float("nan"),
+            backend=self.backend,
+        )
+
+    def _repr_html_(self) -> str:
+        """The status counts and a summary of every index over the analysed poses, as HTML tables."""
+        from ..display import block, table
+        from .kernels.status import NAMES
+
+        codes, counts = np.unique(np.asarray(self.status), return_counts=True)
+        status = table(["status", "poses"], ([NAMES.get(int(c), f"code {int(c)}"), int(n)] for c, n in zip(codes, counts, strict=True)),
+                       f"{len(self.status)} poses ({self.backend})")  # fmt: skip
+        rows = []
+        for name, values in (("VWI [1/J]", self.vwi), ("condition number [1]", self.condition_number)):
+            good = np.asarray(values)[self.ok]
+            rows.append([name, *(float(f(good)) if good.size else float("nan") for f in (np.min, np.median, np.max))])
+        summary = table(["index", "min", "median", "max"], rows, "over the analysed poses")
+        return block("StiffnessBatchResult", status, summary)
 
     @property
     def unreachable(self) -> NDArray[np.bool_]:

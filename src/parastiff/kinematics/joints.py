@@ -8,10 +8,8 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import NDArray
 
+from ..conventions import PRISMATIC_KINDS, REVOLUTE_KINDS
 from ..errors import ModelTopologyError
-
-REVOLUTE_KINDS = ("JointModelRX", "JointModelRY", "JointModelRZ", "JointModelRevoluteUnaligned")
-PRISMATIC_KINDS = ("JointModelPX", "JointModelPY", "JointModelPZ", "JointModelPrismaticUnaligned")
 
 
 @dataclass(frozen=True)

@@ -48,7 +48,7 @@ DESIGN_RANK_SPREAD = np.array([0.03, 0.03, 0.03, 0.15, 0.15, 0.15])
 """Half-ranges [m, rad] of those poses around home."""
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, repr=False)
 class Mechanism:
     """A US/UPS parallel manipulator loaded from a model file.
 
@@ -360,6 +360,29 @@ class Mechanism:
         from ..modes.batch import frequencies_many
 
         return frequencies_many(self, poses, payload, **options)
+
+    def __repr__(self) -> str:
+        """One line: name, mobility and the limbs' types."""
+        return f"Mechanism({self.name!r}, mobility={self.mobility}, limbs={'/'.join(limb.type for limb in self.limbs)})"
+
+    def _repr_html_(self) -> str:
+        """The limbs, their types, actuation and home lengths, as an HTML table."""
+        from ..display import block, table
+
+        rows = [
+            [
+                limb.name,
+                limb.type,
+                "yes" if limb.actuated else "no",
+                limb.home_length,
+                "" if (s := self.stroke(limb.name)) is None else f"{s[0]:.4g} to {s[1]:.4g}",
+            ]
+            for limb in self.limbs
+        ]
+        summary = table(
+            ["", "value"], [["name", self.name], ["mobility", self.mobility], ["layout", self.layout], ["source", self.source]], "mechanism"
+        )
+        return block(f"Mechanism {self.name}", summary, table(["limb", "type", "actuated", "home length [m]", "stroke [m]"], rows, "limbs"))
 
     def info(self) -> dict[str, Any]:
         """Summary of the mechanism: limbs, types, joints, mobility (JSON-ready).

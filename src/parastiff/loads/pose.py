@@ -57,7 +57,7 @@ Vector = NDArray[np.float64]
 Matrix = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class LoadedResult:
     """The response to an external wrench together with gravity (SI, base axes, about P).
 
@@ -122,6 +122,48 @@ class LoadedResult:
     def tangent_stiffness_symmetric(self) -> Matrix:
         """(K_T + K_T^T) / 2."""
         return symmetric_part(self.tangent_stiffness)
+
+    def __repr__(self) -> str:
+        """One line: the safety factor, the linearity error, the largest translation."""
+        from ..display import short_repr
+
+        sf = self.safety_factor
+        return short_repr(
+            "LoadedResult",
+            safety_factor=float("nan") if sf is None else sf,
+            linearity_error=self.linearity_error,
+            max_translation=float(np.abs(self.nonlinear_deflection[:3]).max()),
+        )
+
+    def _repr_html_(self) -> str:
+        """The deflections, K_T and every leg's forces and margin, as HTML tables."""
+        from ..display import TWIST, WRENCH, block, matrix, table
+
+        components = ["x [m]", "y [m]", "z [m]", "θx [rad]", "θy [rad]", "θz [rad]"]
+        deflections = table(
+            ["component", "sag", "linear", "exact"],
+            zip(components, self.sag, self.linear_deflection, self.nonlinear_deflection, strict=True),
+            "deflection under gravity alone, linear, exact (actuators locked)",
+        )
+        names = [limb.name for limb in self.external.limbs]
+        legs = table(
+            ["limb", "wrench [N]", "gravity [N]", "total [N]", "", "safety factor", "governing"],
+            (
+                [n, fe, fg, ft, "tension" if ft > 0 else "compression" if ft < 0 else "none",
+                 float("nan") if lim.safety_factor is None else lim.safety_factor, lim.governing or "unknown"]
+                for n, fe, fg, ft, lim in zip(names, self.forces_external, self.forces_gravity, self.forces_total, self.limits, strict=True)
+            ),
+            "leg forces (tension positive) and margins",
+        )  # fmt: skip
+        kt = matrix(self.tangent_stiffness, WRENCH, TWIST, "K_T at the exact equilibrium [N/m, N/rad; N, N m/rad]")
+        sf = self.safety_factor
+        indices = table(
+            ["index", "value"],
+            [["safety factor [1]", float("nan") if sf is None else sf], ["linearity error [1]", self.linearity_error],
+             ["K_T asymmetry [1]", self.tangent_asymmetry]],
+            "indices",
+        )  # fmt: skip
+        return block("LoadedResult", deflections, legs, kt, indices)
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready mapping of what the load adds to the linear result (SI)."""

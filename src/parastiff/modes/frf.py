@@ -177,14 +177,14 @@ def revolute_damping(cfg: Configuration) -> NDArray[np.float64]:
 
     A leg's prismatic actuator's damping is its axial damping (:func:`model_damping`), not counted here.
     """
-    from ..kinematics.joints import joint_kind
+    from ..conventions import REVOLUTE_KINDS
 
     mech = cfg.mechanism
     model = mech.model
     out = np.zeros(model.nv)
     for limb in mech.limbs:
         for j in limb.joint_ids:
-            if joint_kind(model, j) == "R":
+            if model.joints[j].shortname() in REVOLUTE_KINDS:
                 out[model.joints[j].idx_v] = float(model.damping[model.joints[j].idx_v])
     return out
 

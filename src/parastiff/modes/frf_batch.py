@@ -62,12 +62,12 @@ def leg_damping_of(mech: Mechanism, damping: float | None) -> Array:
 
 def _refuse_joint_damping(mech: Mechanism) -> None:
     """The batch takes the legs' axial damping only: refuse a model that damps a leg's revolute joint."""
-    from ..kinematics.joints import joint_kind
+    from ..conventions import REVOLUTE_KINDS
 
     model = mech.model
     for limb in mech.limbs:
         for j in limb.joint_ids:
-            if joint_kind(model, j) == "R" and float(model.damping[model.joints[j].idx_v]) > 0.0:
+            if model.joints[j].shortname() in REVOLUTE_KINDS and float(model.damping[model.joints[j].idx_v]) > 0.0:
                 raise InvalidInputError(
                     f"{mech.name}: joint {model.names[j]} of limb {limb.name} has <dynamics damping>: frf_peak takes the legs' "
                     "axial damping only; use parastiff frf at a pose (it adds the revolute joints' damping)"

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
     from ..payload import Payload
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class ModesResult:
     """The modes of one configuration and the matrices they come from.
 
@@ -45,6 +45,32 @@ class ModesResult:
     def frequencies(self) -> Any:
         """f_r [Hz], ascending."""
         return self.modal.frequencies
+
+    def __repr__(self) -> str:
+        """One line: the first and last frequency."""
+        from ..display import short_repr
+
+        f = np.asarray(self.frequencies)
+        return short_repr("ModesResult", f1=float(f[0]), f6=float(f[-1]), loaded=str(self.loaded))
+
+    def _repr_html_(self) -> str:
+        """Every mode's frequency, dominant motion and effective masses, as HTML tables."""
+        from ..display import block, table
+
+        modal = self.modal
+        masses = np.asarray(modal.effective_masses)
+        rows = [[r + 1, f, *masses[r]] for r, f in enumerate(np.asarray(modal.frequencies))]
+        headers = ["mode", "f [Hz]", "x [kg]", "y [kg]", "z [kg]", "θx [kg m²]", "θy [kg m²]", "θz [kg m²]"]
+        stiffness = "symmetric part of the loaded K_T" if self.loaded else "K (unloaded)"
+        return block(
+            "ModesResult",
+            table(headers, rows, f"natural frequencies and effective masses ({stiffness})"),
+            table(
+                ["", "value"],
+                [["platform mass [kg]", self.mass.platform_mass], ["idle freedoms condensed", self.mass.idle_freedoms]],
+                "mass",
+            ),
+        )
 
     def as_dict(self) -> dict[str, Any]:
         """JSON-ready mapping (SI)."""

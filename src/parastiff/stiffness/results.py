@@ -200,7 +200,7 @@ def _fast_new(cls: type[Any], fields: dict[str, Any]) -> Any:
     return instance
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class StiffnessResult:
     """Stiffness of a configuration and its response to one wrench.
 
@@ -236,6 +236,42 @@ class StiffnessResult:
     def of(cls, **fields: Any) -> StiffnessResult:
         """Make one from read-only arrays without the per-field cost of a frozen dataclass's __init__."""
         return _fast_new(cls, {"characteristic_length": 1.0, "about": None, **fields})
+
+    def __repr__(self) -> str:
+        """One line: the indices and the largest translation and rotation."""
+        from ..display import short_repr
+
+        return short_repr(
+            "StiffnessResult",
+            vwi=self.vwi,
+            condition_number=self.condition_number,
+            max_translation=float(np.abs(self.deflection[:3]).max()),
+            max_rotation=float(np.abs(self.deflection[3:]).max()),
+            limbs=len(self.limbs),
+        )
+
+    def _repr_html_(self) -> str:
+        """K, D, the limbs (tension or compression) and the indices as HTML tables (SI, units in the headers)."""
+        from ..display import TWIST, WRENCH, block, matrix, table
+
+        where = "P" if self.about is None else "the analysis point"
+        k = matrix(self.stiffness_matrix, WRENCH, TWIST, f"K about {where}: row's unit per column's [N/m, N/rad; N, N m/rad]")
+        w = table(["component", "W", "D"], zip(["x", "y", "z", "θx", "θy", "θz"], self.wrench, self.deflection, strict=True),
+                  "W [N, N m] and D = K⁻¹W [m, rad]")  # fmt: skip
+        limbs = table(
+            ["limb", "type", "length [m]", "force [N]", "", "strain energy [J]"],
+            (
+                [m.name, m.type, m.length, m.force, "tension" if m.force > 0 else "compression" if m.force < 0 else "none", m.strain_energy]
+                for m in self.limbs
+            ),
+            "limbs (force positive in tension)",
+        )
+        indices = table(
+            ["index", "value"],
+            [["VWI [1/J]", self.vwi], ["condition number [1]", self.condition_number], ["strain energy [J]", self.strain_energy_total]],
+            "indices",
+        )
+        return block("StiffnessResult", k, w, limbs, indices)
 
     @cached_property
     def centre_of_stiffness(self) -> StiffnessCentre:
