@@ -1,6 +1,6 @@
-"""Every Python block and every command line of README.md, run as the README gives it.
+"""Every Python block and every command line of README.md and docs/guide.md (the README's tour of the API and the command line), run as they give it.
 
-The fenced blocks are read from README.md at test time, so a README edit is tested
+The fenced blocks are read from README.md and docs/guide.md at test time, so a README edit is tested
 as it is: each ```python block is one case (run with ``exec`` in a fresh
 namespace), each command line of a ```bash block, or of a plain ``` block that
 holds parastiff command lines, is one case (``&&`` splits a line, a comment after
@@ -47,6 +47,7 @@ from .inspector_process import START_TIMEOUT, InspectorProcess
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
+SOURCES = (README, ROOT / "docs" / "guide.md")
 THIRD_PARTY = ROOT / "tests" / "data" / "third_party"
 PARASTIFF = Path(sys.executable).parent / "parastiff"  # the README's .venv/bin/parastiff: the venv running the tests
 PROGRAMS = ("parastiff", ".venv/bin/parastiff")
@@ -79,8 +80,8 @@ SLOW = {"validate", "map", "sweep", "curve"}  # OpenSees, or > 3 s here (map ~6 
 
 
 def blocks() -> list[tuple[str, str]]:
-    """(language, text) of README.md's fenced blocks."""
-    return [(m.group(1), m.group(2)) for m in FENCE.finditer(README.read_text(encoding="utf-8"))]
+    """(language, text) of the fenced blocks of README.md, then docs/guide.md."""
+    return [(m.group(1), m.group(2)) for source in SOURCES for m in FENCE.finditer(source.read_text(encoding="utf-8"))]
 
 
 def command_lines() -> list[str]:

@@ -1,0 +1,54 @@
+"""The example notebooks run headless from a clean kernel, and the documentation site builds strict.
+
+Notebooks: nbclient with the kernel ``python3`` of this venv, working directory the repository
+root; a cell that raises fails the test. Site: ``python -m mkdocs build --strict`` (any
+warning, a page that cannot be collected by mkdocstrings, a broken nav entry, fails it).
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+NOTEBOOKS = sorted((ROOT / "examples" / "notebooks").glob("*.ipynb"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_the_notebook_runs_from_a_clean_kernel(path):
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    notebook = nbformat.read(path, as_version=4)
+    nbclient.NotebookClient(notebook, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT)}}).execute()
+    html = [
+        o["data"]["text/html"]
+        for c in notebook.cells
+        if c.cell_type == "code"
+        for o in c.get("outputs", [])
+        if "text/html" in o.get("data", {})
+    ]
+    assert html, "no rich output: the results did not show themselves"
+
+
+def test_there_are_example_notebooks():
+    assert NOTEBOOKS
+
+
+@pytest.mark.slow
+def test_the_documentation_site_builds_strict(tmp_path):
+    pytest.importorskip("mkdocs")
+    pytest.importorskip("mkdocstrings")
+    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
+    out = subprocess.run(
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(tmp_path / "site")],
+        cwd=ROOT, capture_output=True, text=True, env=env, timeout=600, check=False,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr[-2000:]
+    reference = (tmp_path / "site" / "reference" / "stiffness" / "index.html").read_text(encoding="utf-8")
+    assert "virtual work stiffness index" in reference  # StiffnessResult's docstring, rendered by mkdocstrings
+    assert (tmp_path / "site" / "guide" / "index.html").is_file() and (tmp_path / "site" / "design" / "index.html").is_file()
