@@ -10,6 +10,7 @@ theme:
 nav:
   - Home: index.md
   - Guide: guide.md
+  - Examples: examples.md
   - Models:
       - The model format: model-format.md
       - Importing descriptions: importing.md

@@ -86,3 +86,12 @@ def test_a_mechanism_shows_its_limbs_and_escapes_names_from_the_file():
     for limb in mech.limbs[1:]:
         assert limb.name in shown and limb.type in shown
     assert repr(mech) == "Mechanism('hexapod', mobility=6, limbs=UPS/UPS/UPS/UPS/UPS/UPS)"
+
+
+def test_a_map_shows_itself_as_its_plot(mech):
+    from parastiff.workspace.maps import vwi_map
+
+    m = vwi_map(mech, "xy", [-0.05, 0.05, -0.05, 0.05], 7, WRENCH)
+    png = m._repr_png_()
+    assert png is not None and png.startswith(b"\x89PNG\r\n\x1a\n") and len(png) > 10_000
+    assert repr(m) == "WorkspaceMap('paper_6sps', plane='xy', index='vwi', grid=7x7, reachable=1)"

@@ -16,6 +16,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((ROOT / "examples" / "notebooks").glob("*.ipynb"))
+RICH = {"first_look": "text/html", "loads_and_buckling": "text/html", "workspace_map": "image/png", "modes_and_dynamics": "image/png"}
+"""Notebooks whose results must show themselves richly, and the MIME type they show."""
 
 
 @pytest.mark.slow
@@ -25,18 +27,16 @@ def test_the_notebook_runs_from_a_clean_kernel(path):
     nbclient = pytest.importorskip("nbclient")
     notebook = nbformat.read(path, as_version=4)
     nbclient.NotebookClient(notebook, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ROOT)}}).execute()
-    html = [
-        o["data"]["text/html"]
-        for c in notebook.cells
-        if c.cell_type == "code"
-        for o in c.get("outputs", [])
-        if "text/html" in o.get("data", {})
-    ]
-    assert html, "no rich output: the results did not show themselves"
+    code = [c for c in notebook.cells if c.cell_type == "code"]
+    assert code[-1].get("outputs"), "the last cell shows nothing"
+    kinds = {kind for c in code for o in c.get("outputs", []) for kind in o.get("data", {})}
+    if path.stem in RICH:  # a result, a map: shown as tables or as its plot
+        assert RICH[path.stem] in kinds, kinds
 
 
-def test_there_are_example_notebooks():
-    assert NOTEBOOKS
+def test_there_are_ten_runnable_examples():
+    scripts = sorted((ROOT / "examples").glob("*.py"))
+    assert len(NOTEBOOKS) + len(scripts) >= 10, (NOTEBOOKS, scripts)
 
 
 @pytest.mark.slow

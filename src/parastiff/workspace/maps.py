@@ -60,7 +60,7 @@ def _bytes(n: float) -> str:
     return f"{n:.3g} EiB"
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, repr=False)
 class WorkspaceMap:
     """VWI (eq. 17) over a plane: ``vwi[j, i]`` at (u[i], v[j]), NaN where no result.
 
@@ -111,6 +111,22 @@ class WorkspaceMap:
         largest = self.index == "vwi" or _index(self.index).best == "max"
         j, i = np.unravel_index(first_extreme(self.vwi, largest=largest), self.vwi.shape)  # tied points: the first in grid order
         return float(self.u[i]), float(self.v[j]), float(self.vwi[j, i])
+
+    def __repr__(self) -> str:
+        """One line: model, plane, index, grid and the share analysed."""
+        return (
+            f"WorkspaceMap({self.model!r}, plane={self.plane!r}, index={self.index!r}, grid={len(self.u)}x{len(self.v)}, "
+            f"reachable={self.reachable_fraction:.3g})"
+        )
+
+    def _repr_png_(self) -> bytes | None:
+        """The map as its plot (PNG), as ``parastiff map`` draws it; None without matplotlib (the plain repr then)."""
+        try:
+            from .plot import png_bytes
+
+            return png_bytes(self)
+        except ImportError:
+            return None
 
     def units(self) -> dict[str, str]:
         """Unit of every stored quantity."""
