@@ -12,6 +12,7 @@ from numpy.typing import NDArray
 
 from ..conventions import TWO_FORCE_TYPES
 from ..readonly import freeze, read_only
+from ..spatial import cross
 from ..stiffness.two_force import TwoForceLimbs
 from .limb import Limb
 
@@ -138,10 +139,10 @@ def revolute_spheres(model: pin.Model, limbs: tuple[Limb, ...]) -> RevoluteSpher
         for group in limb.groups:
             if group.kind == "S":
                 a1, a2, a3 = (joint.direction for joint in group.joints)
-                normal = np.cross(a2, a3)
+                normal = cross(a2, a3)
                 middle.append(model.joints[group.joint_ids[1]].idx_q)
                 cos_factor.append(float(a1 @ normal))
-                sin_factor.append(float(a1 @ np.cross(a2, normal)))
+                sin_factor.append(float(a1 @ cross(a2, normal)))
                 owners.append(limb.name)
                 names.append(", ".join(j.name for j in group.joints))
     if not middle:

@@ -10,6 +10,7 @@ import pinocchio as pin
 from ..errors import AssemblyError, InvalidInputError, LimbTypeError, ModelTopologyError
 from ..model import ModelExtension
 from ..model.spec import DEFAULT_AXIS_TOLERANCE, ClosureSpec, LimbSpec
+from ..spatial import cross
 from ..stiffness.legs import Segment
 from ..validation import listed, quoted
 from .closure_gap import closure_angles, closure_gaps
@@ -49,10 +50,9 @@ def load_normalized(text: str, extension: ModelExtension, source: str, name: str
 
 
 def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: str) -> Mechanism:
-    links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
-
     def body(link: str, where: str, key: str) -> pin.Frame:
         if not model.existBodyName(link):
+            links = [f.name for f in model.frames if f.type == pin.FrameType.BODY]
             raise ModelTopologyError(extension.missing_link(source, where, key, link, links))
         return model.frames[model.getBodyId(link)]
 
@@ -375,7 +375,7 @@ def _slide_misses(model: pin.Model, data: pin.Data, groups: list[JointGroup], en
     else:
         b = (data.oMi[end_body.parentJoint] * end_body.placement).act(np.asarray(end_point, dtype=np.float64))
     u = slide.direction
-    return max(float(np.linalg.norm(np.cross(point - slide.point, u))) for point in (a, b))
+    return max(float(np.linalg.norm(cross(point - slide.point, u))) for point in (a, b))
 
 
 def _with_end_frame(model: pin.Model, limb: Limb, end: tuple[int, np.ndarray]) -> Limb:

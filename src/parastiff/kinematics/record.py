@@ -24,6 +24,7 @@ from ..batch.joint_ranges import JointRanges
 from ..batch.offset_cardans import OffsetCardans
 from ..errors import InvalidInputError
 from ..readonly import freeze, read_only
+from ..spatial import cross
 from ..stiffness.legs import series_compliance, stiffness_factors
 from .joints import revolute_limits_bind
 
@@ -114,7 +115,7 @@ def joint_ranges(mech: Mechanism) -> JointRanges | None:
     names = []
     for i in range(n):
         a1, a2, e = start.solver.axis1[i], start.solver.axis2[i], home[i]
-        sign = 1.0 if float(np.cross(a2, e) @ a1) >= 0.0 else -1.0
+        sign = 1.0 if float(cross(a2, e) @ a1) >= 0.0 else -1.0
         axes[i] = (a1, a2, sign * e)
         pair = (int(start.q_index1[i]), int(start.q_index2[i]))
         names.append(tuple(_joint_name(model, q) for q in pair))

@@ -102,7 +102,7 @@ class _LimitedTreeBuilder:
 
     def start(self, tag: str, attrib: dict[str, str]) -> Element:
         self.depth += 1
-        if self.depth > MAX_XML_DEPTH or len(attrib) > MAX_ATTRIBUTES or any(len(v) > MAX_ATTRIBUTE_CHARS for v in attrib.values()):
+        if self.depth > MAX_XML_DEPTH or len(attrib) > MAX_ATTRIBUTES or max(map(len, attrib.values()), default=0) > MAX_ATTRIBUTE_CHARS:
             self._refuse(tag, attrib)
         return self.builder.start(tag, attrib)
 
