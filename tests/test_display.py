@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import parastiff
-from parastiff.display import number
+from parastiff.display.tables import number
 from parastiff.importing.load import load_mechanism_from_string
 from parastiff.model.builtin import models_dir
 

@@ -27,6 +27,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from .display.views import register as _register_view
 from .errors import (
     AssemblyError,
     BuildError,
@@ -63,6 +64,11 @@ if TYPE_CHECKING:
     from .synthesis import design
 
 __version__ = "0.1.0"
+
+# Configuration.show and Configuration._repr_html_ draw with the viewer, a layer above the kinematics:
+# lent by name here (resolved on first use; nothing of the viewer is imported before).
+_register_view("configuration", "parastiff.viewer.notebook:notebook_view")
+_register_view("configuration_html", "parastiff.viewer.notebook:configuration_html")
 
 _LAZY = {
     "Configuration": ".kinematics",

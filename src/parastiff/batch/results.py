@@ -60,7 +60,7 @@ class StiffnessBatchResult:
 
     def __repr__(self) -> str:
         """One line: how many poses, how many analysed, the VWI's range."""
-        from ..display import short_repr
+        from ..display.tables import short_repr
 
         vwi = self.vwi[self.ok]
         return short_repr(
@@ -74,7 +74,7 @@ class StiffnessBatchResult:
 
     def _repr_html_(self) -> str:
         """The status counts and a summary of every index over the analysed poses, as HTML tables."""
-        from ..display import block, table
+        from ..display.tables import block, table
         from .kernels.status import NAMES
 
         codes, counts = np.unique(np.asarray(self.status), return_counts=True)

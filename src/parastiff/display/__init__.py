@@ -1,5 +1,1 @@
-"""How results show themselves in a notebook (:mod:`.tables`: HTML tables of SI numbers with units, one-line reprs)."""
-
-from .tables import TWIST, WRENCH, block, matrix, number, short_repr, table, text
-
-__all__ = ["TWIST", "WRENCH", "block", "matrix", "number", "short_repr", "table", "text"]
+"""How results show themselves in a notebook: :mod:`.tables` (HTML tables of SI numbers with units, one-line reprs) and :mod:`.views` (the viewer's scenes lent to the kinematics)."""

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pinocchio as pin
@@ -405,6 +405,25 @@ class Configuration:
         from ..modes.pose import configuration_modes
 
         return configuration_modes(self, payload=payload, gravity=gravity, leg_inertia=leg_inertia)
+
+    def show(self, wrench: ArrayLike | None = None, live: bool = False, **options: Any) -> Any:
+        """The 3-D scene of this configuration for a notebook cell, under ``wrench`` [N, N m] (None: unloaded).
+
+        Offline by default: the static scene embedded in the cell's output (limbs coloured by
+        tension and compression, force arrows), so that a saved notebook still shows it with no
+        server; ``live=True``: Meshcat's own cell on a running server. Needs the ``viewer`` extra.
+        Returns a :class:`parastiff.viewer.notebook.NotebookView` (``.html``, ``.page``, ``.save(path)``).
+        """
+        from ..display.views import view
+
+        return view("configuration")(self, wrench, live, **options)
+
+    def _repr_html_(self) -> str | None:
+        """The unloaded scene, embedded offline (:meth:`show`); None without the viewer extra (the plain repr then)."""
+        from ..display.views import view
+
+        html: str | None = view("configuration_html")(self)
+        return html
 
     def limb_lengths(self) -> NDArray[np.float64]:
         """|A_i B_i| of every limb [m]."""

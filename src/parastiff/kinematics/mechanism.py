@@ -367,7 +367,7 @@ class Mechanism:
 
     def _repr_html_(self) -> str:
         """The limbs, their types, actuation and home lengths, as an HTML table."""
-        from ..display import block, table
+        from ..display.tables import block, table
 
         rows = [
             [

@@ -125,7 +125,7 @@ class LoadedResult:
 
     def __repr__(self) -> str:
         """One line: the safety factor, the linearity error, the largest translation."""
-        from ..display import short_repr
+        from ..display.tables import short_repr
 
         sf = self.safety_factor
         return short_repr(
@@ -137,7 +137,7 @@ class LoadedResult:
 
     def _repr_html_(self) -> str:
         """The deflections, K_T and every leg's forces and margin, as HTML tables."""
-        from ..display import TWIST, WRENCH, block, matrix, table
+        from ..display.tables import TWIST, WRENCH, block, matrix, table
 
         components = ["x [m]", "y [m]", "z [m]", "θx [rad]", "θy [rad]", "θz [rad]"]
         deflections = table(

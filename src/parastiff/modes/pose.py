@@ -48,14 +48,14 @@ class ModesResult:
 
     def __repr__(self) -> str:
         """One line: the first and last frequency."""
-        from ..display import short_repr
+        from ..display.tables import short_repr
 
         f = np.asarray(self.frequencies)
         return short_repr("ModesResult", f1=float(f[0]), f6=float(f[-1]), loaded=str(self.loaded))
 
     def _repr_html_(self) -> str:
         """Every mode's frequency, dominant motion and effective masses, as HTML tables."""
-        from ..display import block, table
+        from ..display.tables import block, table
 
         modal = self.modal
         masses = np.asarray(modal.effective_masses)

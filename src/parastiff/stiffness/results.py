@@ -239,7 +239,7 @@ class StiffnessResult:
 
     def __repr__(self) -> str:
         """One line: the indices and the largest translation and rotation."""
-        from ..display import short_repr
+        from ..display.tables import short_repr
 
         return short_repr(
             "StiffnessResult",
@@ -252,7 +252,7 @@ class StiffnessResult:
 
     def _repr_html_(self) -> str:
         """K, D, the limbs (tension or compression) and the indices as HTML tables (SI, units in the headers)."""
-        from ..display import TWIST, WRENCH, block, matrix, table
+        from ..display.tables import TWIST, WRENCH, block, matrix, table
 
         where = "P" if self.about is None else "the analysis point"
         k = matrix(self.stiffness_matrix, WRENCH, TWIST, f"K about {where}: row's unit per column's [N/m, N/rad; N, N m/rad]")
