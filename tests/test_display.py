@@ -95,3 +95,12 @@ def test_a_map_shows_itself_as_its_plot(mech):
     png = m._repr_png_()
     assert png is not None and png.startswith(b"\x89PNG\r\n\x1a\n") and len(png) > 10_000
     assert repr(m) == "WorkspaceMap('paper_6sps', plane='xy', index='vwi', grid=7x7, reachable=1)"
+
+
+def test_a_load_curve_and_an_frf_show_themselves_as_their_plots(mech):
+    from parastiff.modes.frf import frequency_response
+
+    curve = mech.home().load_deflection_curve(WRENCH, np.linspace(0.0, 2.0, 3))
+    assert curve._repr_png_().startswith(b"\x89PNG") and repr(curve).startswith("LoadCurve(3 load factors")
+    response = frequency_response(mech.home(), np.geomspace(100.0, 3000.0, 20), 300.0)
+    assert response._repr_png_().startswith(b"\x89PNG") and "modes" in repr(response) and "\n" not in repr(response)

@@ -65,10 +65,13 @@ if TYPE_CHECKING:
 
 __version__ = "0.1.0"
 
-# Configuration.show and Configuration._repr_html_ draw with the viewer, a layer above the kinematics:
-# lent by name here (resolved on first use; nothing of the viewer is imported before).
+# Configuration.show and Configuration._repr_html_ draw with the viewer, a layer above the kinematics,
+# and a load curve or an FRF shows itself as the plot workspace draws: lent by name here (resolved
+# on first use; nothing of the viewer or of matplotlib is imported before).
 _register_view("configuration", "parastiff.viewer.notebook:notebook_view")
 _register_view("configuration_html", "parastiff.viewer.notebook:configuration_html")
+_register_view("load_curve_png", "parastiff.workspace.curve_plot:curve_png")  # the plots of loads and modes, drawn by workspace
+_register_view("frf_png", "parastiff.workspace.frf_plot:frf_png")
 
 _LAZY = {
     "Configuration": ".kinematics",

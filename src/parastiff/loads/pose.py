@@ -202,7 +202,7 @@ class LoadedResult:
         return out
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class LoadCurve:
     """Deflection under a load scaled from ``scales[0]`` to ``scales[-1]`` (SI, base axes, about P).
 
@@ -230,6 +230,20 @@ class LoadCurve:
     limit_kind: str | None = None
     limit_limb: str | None = None
     limit_reason: str | None = None
+
+    def __repr__(self) -> str:
+        """One line: the load factors and the limit met."""
+        return f"LoadCurve({len(self.scales)} load factors {float(self.scales[0]):.4g} to {float(self.scales[-1]):.4g}, limit={self.limit_kind or 'none'})"
+
+    def _repr_png_(self) -> bytes | None:
+        """The curve as its plot (``parastiff curve``'s PNG); None without matplotlib (the plain repr then)."""
+        from ..display.views import view
+
+        try:
+            png: bytes = view("load_curve_png")(self, "load-deflection curve: linear against exact")
+        except ImportError:
+            return None
+        return png
 
 
 LENGTH_OVERSHOOT = 1e-3

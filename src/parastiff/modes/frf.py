@@ -37,7 +37,7 @@ Matrix = NDArray[np.float64]
 Vector = NDArray[np.float64]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, repr=False)
 class FrequencyResponse:
     """The compliance FRF of one configuration (SI, base axes, about P).
 
@@ -59,6 +59,24 @@ class FrequencyResponse:
     mass: Matrix
     damping: Matrix
     leg_damping: Vector
+
+    def __repr__(self) -> str:
+        """One line: the band and the natural frequencies."""
+        f = self.frequencies
+        return (
+            f"FrequencyResponse({f.size} frequencies {float(f[0]):.4g} to {float(f[-1]):.4g} Hz, "
+            f"modes {', '.join(f'{x:.4g}' for x in self.natural_frequencies)} Hz)"
+        )
+
+    def _repr_png_(self) -> bytes | None:
+        """The Bode plots of the diagonal (``parastiff frf --out``'s PNG); None without matplotlib."""
+        from ..display.views import view
+
+        try:
+            png: bytes = view("frf_png")(self, "compliance FRF about P")
+        except ImportError:
+            return None
+        return png
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON of ``parastiff frf --json``: a stable interface."""

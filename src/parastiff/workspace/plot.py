@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -19,10 +20,12 @@ VWI_SCALE = {"m": (1.0, "1/J"), "mm": (1e-3, "1/mJ")}
 
 
 def _pyplot() -> Any:
+    """Pyplot on the Agg backend, unless a notebook's inline backend is already active (kept: a figure is closed once saved)."""
     try:
         import matplotlib
 
-        matplotlib.use("Agg")
+        if "matplotlib.pyplot" not in sys.modules or "inline" not in matplotlib.get_backend():
+            matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError as exc:
         raise OptionalDependencyError("plotting a map needs matplotlib: pip install parastiff[plot]") from exc
