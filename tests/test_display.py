@@ -104,3 +104,21 @@ def test_a_load_curve_and_an_frf_show_themselves_as_their_plots(mech):
     assert curve._repr_png_().startswith(b"\x89PNG") and repr(curve).startswith("LoadCurve(3 load factors")
     response = frequency_response(mech.home(), np.geomspace(100.0, 3000.0, 20), 300.0)
     assert response._repr_png_().startswith(b"\x89PNG") and "modes" in repr(response) and "\n" not in repr(response)
+
+
+def test_the_notebook_panel_analyses_what_its_sliders_and_fields_say(mech):
+    pytest.importorskip("ipywidgets")
+    from parastiff.inspector.panel import panel
+
+    p = panel(mech, WRENCH)
+    home = np.asarray(mech.home_pose.as_vector())
+    np.testing.assert_allclose(p.result.deflection, mech.at(home).analyze(WRENCH).deflection, rtol=1e-12)
+    p.pose_sliders[0].value = home[0] + 0.02  # x moved: the tables follow
+    p.wrench_fields[2].value = -5000.0
+    expected = mech.at(home + np.array([0.02, 0, 0, 0, 0, 0])).analyze([100.0, -50.0, -5000.0, 5.0, 0.0, 2.0])
+    np.testing.assert_allclose(p.result.deflection, expected.deflection, rtol=1e-12)
+    assert number(expected.vwi) in cells(p.tables.value)
+    p.pose_sliders[0].value = home[0]
+    p.pose_sliders[2].value = p.pose_sliders[2].max  # 0.1 m up and 0.5 rad of roll: leg3 beyond its stroke
+    p.pose_sliders[3].value = p.pose_sliders[3].max
+    assert p.result is None and "outside its stroke" in p.tables.value
