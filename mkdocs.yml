@@ -3,6 +3,8 @@ site_description: Elastostatic stiffness of US/UPS parallel manipulators from th
 docs_dir: docs
 site_dir: site
 strict: true
+exclude_docs: |
+  hooks/
 theme:
   name: material
   features:
@@ -10,7 +12,19 @@ theme:
 nav:
   - Home: index.md
   - Guide: guide.md
-  - Examples: examples.md
+  - Examples:
+      - examples.md
+      - A first look: examples/notebooks/first_look.ipynb
+      - The paper's tables: examples/notebooks/paper_tables.ipynb
+      - Your own robot: examples/notebooks/your_own_robot.ipynb
+      - Legs as built: examples/notebooks/legs_as_built.ipynb
+      - Loads and buckling: examples/notebooks/loads_and_buckling.ipynb
+      - Modes and dynamics: examples/notebooks/modes_and_dynamics.ipynb
+      - A workspace map: examples/notebooks/workspace_map.ipynb
+      - A design study: examples/notebooks/design_study.ipynb
+      - FE validation: examples/notebooks/fe_validation.ipynb
+      - The batch at scale: examples/notebooks/batch_at_scale.ipynb
+      - A Dask sweep: examples/notebooks/dask_sweep.ipynb
   - Models:
       - The model format: model-format.md
       - Importing descriptions: importing.md
@@ -44,8 +58,14 @@ markdown_extensions:
   - tables
   - toc:
       permalink: true
+hooks:
+  - docs/hooks/examples.py
 plugins:
   - search
+  - mkdocs-jupyter:
+      include: ["examples/notebooks/*.ipynb"]
+      execute: false
+      include_source: true
   - mkdocstrings:
       handlers:
         python:

@@ -52,3 +52,7 @@ def test_the_documentation_site_builds_strict(tmp_path):
     reference = (tmp_path / "site" / "reference" / "stiffness" / "index.html").read_text(encoding="utf-8")
     assert "virtual work stiffness index" in reference  # StiffnessResult's docstring, rendered by mkdocstrings
     assert (tmp_path / "site" / "guide" / "index.html").is_file() and (tmp_path / "site" / "design" / "index.html").is_file()
+    for path in NOTEBOOKS:  # every example notebook rendered as a page (mkdocs-jupyter, through docs/hooks/examples.py)
+        page = (tmp_path / "site" / "examples" / "notebooks" / path.stem / "index.html").read_text(encoding="utf-8")
+        assert ">parastiff" in page  # its code, highlighted (import parastiff, from parastiff... import)
+    assert not (tmp_path / "site" / "hooks").exists()
