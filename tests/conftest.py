@@ -23,11 +23,16 @@ from __future__ import annotations
 import importlib
 import os
 import shutil
+import tempfile
 
 import pytest
 
 import parastiff
 from parastiff.model.builtin import models_dir
+
+# Hypothesis keeps its files (example database, constants cache) in ./.hypothesis unless told
+# otherwise: a folder of the run's own, so that no test writes into the checkout.
+os.environ.setdefault("HYPOTHESIS_STORAGE_DIRECTORY", tempfile.mkdtemp(prefix="parastiff-hypothesis-"))
 
 
 def require_module(name: str, hint: str) -> object:

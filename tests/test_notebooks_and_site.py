@@ -45,10 +45,11 @@ def test_the_documentation_site_builds_strict(tmp_path):
     pytest.importorskip("mkdocstrings")
     env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
     out = subprocess.run(
-        [sys.executable, "-m", "mkdocs", "build", "--strict", "-d", str(tmp_path / "site")],
-        cwd=ROOT, capture_output=True, text=True, env=env, timeout=600, check=False,
+        [sys.executable, "-m", "mkdocs", "build", "--strict", "-f", str(ROOT / "mkdocs.yml"), "-d", str(tmp_path / "site")],
+        cwd=tmp_path, capture_output=True, text=True, env=env, timeout=600, check=False,
     )  # fmt: skip
     assert out.returncode == 0, out.stderr[-2000:]
+    assert not (ROOT / ".cache").exists()  # the build's caches (mkdocs-jupyter's) in the working folder, tmp_path, not the checkout
     reference = (tmp_path / "site" / "reference" / "stiffness" / "index.html").read_text(encoding="utf-8")
     assert "virtual work stiffness index" in reference  # StiffnessResult's docstring, rendered by mkdocstrings
     assert (tmp_path / "site" / "guide" / "index.html").is_file() and (tmp_path / "site" / "design" / "index.html").is_file()

@@ -22,11 +22,11 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..errors import FEAnalysisError, InvalidInputError
+from ..errors import FEAnalysisError
 from ..loads.pose import two_force_legs
 from ..model.native_output import captured_native_output
 from ..modes.body_inertia import configuration_bodies
-from ..modes.frf import frequency_response, model_damping
+from ..modes.frf import frequency_response, leg_dampings
 from .engine import opensees
 from .modal import _Builder
 
@@ -58,7 +58,7 @@ def fe_transient(
     ops.model("basic", "-ndm", 3, "-ndf", 6)
     b = _Builder(ops)
     legs = two_force_legs(cfg, analysis="the FE transient check")
-    c = _leg_damping(cfg, leg_damping)
+    c = leg_dampings(cfg.mechanism, leg_damping)
     tips = np.array([lk.platform_point for lk in cfg.limbs])
     platform_body, _ = configuration_bodies(cfg, payload)
     stiffness = 1.0 / np.asarray(legs.compliances)
@@ -104,14 +104,6 @@ def fe_transient(
         raise FEAnalysisError(f"the FE transient analysis failed: {exc}") from exc
     ops.wipe()
     return out
-
-
-def _leg_damping(cfg: Configuration, leg_damping: ArrayLike | None) -> Array:
-    n = len(cfg.mechanism.limbs)
-    c = model_damping(cfg) if leg_damping is None else np.array(np.broadcast_to(np.asarray(leg_damping, dtype=np.float64), (n,)))
-    if not np.isfinite(c).all() or (c < 0.0).any():
-        raise InvalidInputError(f"leg damping must be finite numbers >= 0 [N s/m], got {c[:8].tolist()}")
-    return c
 
 
 def exact_transient(

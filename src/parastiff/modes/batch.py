@@ -218,6 +218,7 @@ class FrequencyBatchResult:
         status: N codes of :mod:`parastiff.batch.kernels.status` (0 ok, 1 unreachable, 2 singular K).
         frequencies: N x 6 [Hz], ascending; NaN where status is not ok.
         mass_matrices: M_x, N x 6 x 6 (base axes, about the platform reference point); NaN where unreachable.
+        stiffness_matrices: the unloaded K the frequencies come from, N x 6 x 6 [SI]; NaN where unreachable.
 
     """
 
@@ -225,6 +226,7 @@ class FrequencyBatchResult:
     status: NDArray[np.int8]
     frequencies: Array
     mass_matrices: Array
+    stiffness_matrices: Array | None = None
 
     @property
     def ok(self) -> NDArray[np.bool_]:
@@ -298,7 +300,9 @@ def frequencies_many(
                 np.asarray(stiff.stiffness_matrix)[keep], masses[keep], canonical=False
             )  # frequencies only
             frequencies[keep] = frequencies_hz(omega_squared)
-    return FrequencyBatchResult(read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses))
+    return FrequencyBatchResult(
+        read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses), read_only(stiff.stiffness_matrix)
+    )
 
 
 def batch_mass_matrices(mech: Mechanism, inertia: BatchInertia, poses: Array, payload: Payload | None) -> Array:

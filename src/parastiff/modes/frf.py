@@ -31,6 +31,7 @@ from .modal import frequencies_hz, generalized_modes
 
 if TYPE_CHECKING:
     from ..kinematics.configuration import Configuration
+    from ..kinematics.mechanism import Mechanism
     from ..payload import Payload
 
 Matrix = NDArray[np.float64]
@@ -91,7 +92,26 @@ class FrequencyResponse:
 
 def model_damping(cfg: Configuration) -> Vector:
     """Every leg's axial damping as the model gives it [N s/m] (``<damping axial>``, a sidecar's ``damping``; 0 where none)."""
-    return np.array([0.0 if limb.damping is None else float(limb.damping) for limb in cfg.mechanism.limbs])
+    return leg_dampings(cfg.mechanism, None)
+
+
+def leg_dampings(mech: Mechanism, leg_damping: ArrayLike | None) -> Vector:
+    """Every leg's axial damping [N s/m]: ``leg_damping`` (one number for every leg, or one a leg), None: the model's.
+
+    Raises:
+        InvalidInputError: a negative or non-finite damping, or a count that is not the legs'.
+
+    """
+    n = len(mech.limbs)
+    if leg_damping is None:
+        return np.array([0.0 if limb.damping is None else float(limb.damping) for limb in mech.limbs])
+    value = np.asarray(leg_damping, dtype=np.float64)
+    c = np.array(np.broadcast_to(value, (n,))) if value.ndim == 0 else value
+    if c.shape != (n,) or not np.isfinite(c).all() or (c < 0.0).any():
+        raise InvalidInputError(
+            f"leg damping must be {n} finite numbers >= 0 [N s/m] (or one for every leg), got {value.ravel()[:8].tolist()}"
+        )
+    return c
 
 
 def damping_matrix(cfg: Configuration, leg_damping: ArrayLike | None = None) -> Matrix:
@@ -104,12 +124,7 @@ def damping_matrix(cfg: Configuration, leg_damping: ArrayLike | None = None) -> 
         InvalidInputError: a negative or non-finite damping, or a count that is not the legs'.
 
     """
-    n = len(cfg.mechanism.limbs)
-    c = _per_leg(cfg, leg_damping)
-    if c.shape != (n,) or not np.isfinite(c).all() or (c < 0.0).any():
-        raise InvalidInputError(
-            f"leg damping must be {n} finite numbers >= 0 [N s/m] (or one for every leg), got {np.asarray(leg_damping).ravel()[:8].tolist()}"
-        )
+    c = leg_dampings(cfg.mechanism, leg_damping)
     out = np.zeros((6, 6))
     for limb_set in cfg.limb_sets:
         if limb_set.wrench_systems.shape[2] == 1:
@@ -129,14 +144,6 @@ def strut_lines(cfg: Configuration, indices: Sequence[int]) -> Matrix:
         s = (b - a) / np.linalg.norm(b - a)
         rows.append(np.concatenate([s, np.cross(b - p, s)]))
     return np.array(rows)
-
-
-def _per_leg(cfg: Configuration, leg_damping: ArrayLike | None) -> Vector:
-    if leg_damping is None:
-        return model_damping(cfg)
-    n = len(cfg.mechanism.limbs)
-    value = np.asarray(leg_damping, dtype=np.float64)
-    return np.array(np.broadcast_to(value, (n,))) if value.ndim == 0 else value
 
 
 def frequency_response(
@@ -177,7 +184,7 @@ def frequency_response(
     modal_c = np.einsum("ir,ij,jr->r", shapes, c, shapes)
     with np.errstate(divide="ignore", invalid="ignore"):
         ratios = np.where(squared > 0.0, modal_c / (2.0 * np.sqrt(np.abs(squared))), np.nan)
-    damping_each = _per_leg(cfg, leg_damping)
+    damping_each = leg_dampings(cfg.mechanism, leg_damping)
     return FrequencyResponse(
         read_only(f),
         compliance,
@@ -190,14 +197,13 @@ def frequency_response(
     )
 
 
-def revolute_damping(cfg: Configuration) -> NDArray[np.float64]:
+def revolute_damping(mech: Mechanism) -> NDArray[np.float64]:
     """The URDF ``<dynamics damping>`` of every tree velocity that is a leg's revolute joint [N m s/rad] (nv; 0 elsewhere).
 
     A leg's prismatic actuator's damping is its axial damping (:func:`model_damping`), not counted here.
     """
     from ..conventions import REVOLUTE_KINDS
 
-    mech = cfg.mechanism
     model = mech.model
     out = np.zeros(model.nv)
     for limb in mech.limbs:
@@ -214,7 +220,7 @@ def joint_damping_matrix(cfg: Configuration, joint_rates: Matrix) -> Matrix:
     follows the platform at least kinetic energy, as M_x takes it). Zero when no revolute
     joint is damped.
     """
-    d = revolute_damping(cfg)
+    d = revolute_damping(cfg.mechanism)
     if not d.any():
         return np.zeros((6, 6))
     v = np.asarray(joint_rates, dtype=np.float64)

@@ -2,9 +2,9 @@
 
 At every pose G(w) = (K - w^2 M + j w C)^-1 as :func:`parastiff.modes.frf.frequency_response`
 builds it (K unloaded, M the closed-loop mass matrix with the payload, C = sum c_i w_i w_i^T
-on the legs' lines), here through the batches: K from :func:`parastiff.batch.analyze_many`,
-M from :meth:`~parastiff.Mechanism.frequencies_many` (compiled where numba is), C from the
-legs' lines at every pose. The index is
+on the legs' lines), here through the batches: K and M from
+:meth:`~parastiff.Mechanism.frequencies_many` (compiled where numba is), C from the legs' lines
+at every pose. The index is
 
     peak = max over the band of sigma_max(G_tt(w))   [m/N]
 
@@ -40,18 +40,15 @@ CHUNK = 1000
 
 
 def leg_damping_of(mech: Mechanism, damping: float | None) -> Array:
-    """Every leg's axial damping [N s/m]: ``damping`` for every leg, else the model's.
+    """Every leg's axial damping [N s/m]: ``damping`` for every leg, else the model's (:func:`.frf.leg_dampings`).
 
     Raises:
         InvalidInputError: a negative or non-finite damping, or no leg damped.
 
     """
-    if damping is not None:
-        if not np.isfinite(damping) or damping < 0.0:
-            raise InvalidInputError(f"leg damping must be a finite number >= 0 [N s/m], got {damping!r}")
-        c = np.full(len(mech.limbs), float(damping))
-    else:
-        c = np.array([0.0 if limb.damping is None else float(limb.damping) for limb in mech.limbs])
+    from .frf import leg_dampings
+
+    c = leg_dampings(mech, damping)
     if not (c > 0.0).any():
         raise InvalidInputError(
             f"{mech.name}: no leg is damped, so the compliance peaks are unbounded: give the legs <damping axial=...> "
@@ -62,16 +59,16 @@ def leg_damping_of(mech: Mechanism, damping: float | None) -> Array:
 
 def _refuse_joint_damping(mech: Mechanism) -> None:
     """The batch takes the legs' axial damping only: refuse a model that damps a leg's revolute joint."""
-    from ..conventions import REVOLUTE_KINDS
+    from .frf import revolute_damping
 
-    model = mech.model
-    for limb in mech.limbs:
-        for j in limb.joint_ids:
-            if model.joints[j].shortname() in REVOLUTE_KINDS and float(model.damping[model.joints[j].idx_v]) > 0.0:
-                raise InvalidInputError(
-                    f"{mech.name}: joint {model.names[j]} of limb {limb.name} has <dynamics damping>: frf_peak takes the legs' "
-                    "axial damping only; use parastiff frf at a pose (it adds the revolute joints' damping)"
-                )
+    damped = np.flatnonzero(revolute_damping(mech))
+    if damped.size:
+        model = mech.model
+        joint = next(j for j in range(1, model.njoints) if model.joints[j].idx_v == int(damped[0]))
+        raise InvalidInputError(
+            f"{mech.name}: joint {model.names[joint]} has <dynamics damping>: frf_peak takes the legs' "
+            "axial damping only; use parastiff frf at a pose (it adds the revolute joints' damping)"
+        )
 
 
 def damping_matrices(mech: Mechanism, poses: Array, leg_damping: Array) -> Array:
@@ -99,8 +96,6 @@ def compliance_peaks(
         InvalidInputError: legs the batched frequencies do not take, no damping, bad frequencies.
 
     """
-    from ..batch import analyze_many
-
     f = np.asarray(frequencies, dtype=np.float64).ravel()
     if f.size == 0 or not np.isfinite(f).all() or (f <= 0.0).any():
         raise InvalidInputError("the band's frequencies must be finite and > 0 [Hz]")
@@ -113,7 +108,7 @@ def compliance_peaks(
     for start in range(0, good.size, CHUNK):
         rows = good[start : start + CHUNK]
         completed = np.asarray(modes.poses)[rows]
-        k = np.asarray(analyze_many(mech, completed, np.zeros(6), stiffness=True, solve=()).stiffness_matrix)
+        k = np.asarray(modes.stiffness_matrices)[rows]
         m = np.asarray(modes.mass_matrices)[rows]
         damp = damping_matrices(mech, completed, c)
         natural = np.asarray(modes.frequencies)[rows]
