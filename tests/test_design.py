@@ -127,6 +127,26 @@ def test_the_leg_indices_are_those_of_the_configuration():
     assert clearance <= sampled + 1e-12 and sampled - clearance < 1e-6
 
 
+def test_the_limited_batchs_k_is_the_relaxed_records_where_every_pose_is_reachable():
+    # the evaluation reads K from the batch with every limit on when all its poses pass (one
+    # batch instead of two): the limits decide the status, not K, so the two are equal bit for bit
+    from parastiff.batch import analyze_many
+    from parastiff.synthesis.evaluate import Memo, evaluate
+
+    spec = read_spec({**PROBLEM, "workspace": {"x": [-0.02, 0.02, 5], "y": [-0.02, 0.02, 5], "yaw": [-0.1, 0.1, 5]}})
+    candidate = CandidateCache(spec).candidate({"height": 0.3, "platform_radius": 0.15})
+    poses = candidate.poses(spec.offsets)
+    limited = analyze_many(candidate.mechanism.batch_geometry, poses, spec.wrench, stiffness=True)
+    relaxed = analyze_many(candidate.relaxed, poses, spec.wrench, stiffness=True)
+    assert (np.asarray(limited.status) == 0).all()
+    np.testing.assert_array_equal(limited.stiffness_matrix, relaxed.stiffness_matrix)
+    memo = Memo()
+    shared = evaluate(candidate, spec, memo=memo)
+    assert shared.unreachable is None and "stiffness" in memo.shared
+    own = Memo(shared={"stiffness": (np.asarray(relaxed.stiffness_matrix), np.asarray(relaxed.status))})
+    np.testing.assert_array_equal(evaluate(candidate, spec, memo=own).margins, shared.margins)
+
+
 def test_forward_differences_agree_with_central_ones():
     spec = read_spec(PROBLEM)
     problem = Problem(spec, CandidateCache(spec))

@@ -71,13 +71,15 @@ def test_the_symmetric_eigensolvers_against_lapack_over_random_spectra():
         a = (q * spectrum) @ q.T
         a = 0.5 * (a + a.T)
         reference = np.linalg.eigvalsh(a)
-        jacobi, ql, work = np.empty(n), np.empty(n), np.empty(n)
-        symmetric_eigenvalues(a.copy(), jacobi)
+        ql, work = np.empty(n), np.empty(n)
         assert tridiagonal_eigenvalues(a.copy(), ql, work)
         scale = np.abs(reference).max()
         # both backward stable: every eigenvalue within a few eps of the norm (Weyl's bound)
-        assert np.abs(jacobi - reference).max() <= 1e-14 * scale
         assert np.abs(ql - reference).max() <= 1e-14 * scale
+        if n == 3:  # the Jacobi solver is the 3 x 3 blocks'
+            jacobi = np.empty(3)
+            symmetric_eigenvalues(a.copy(), jacobi)
+            assert np.abs(jacobi - reference).max() <= 1e-14 * scale
 
 
 @pytest.mark.parametrize("name", MODELS)

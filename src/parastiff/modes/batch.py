@@ -272,11 +272,12 @@ def frequencies_many(
     if good.size and backend != "numpy" and numba_backend.available() and inertia.kernel_tables is not None:
         from ..batch.kernels.compiled_modes import frequencies as compiled
 
-        completed = np.ascontiguousarray(np.asarray(stiff.poses)[good])
+        every = good.size == n  # the common case: no copies of the poses and of K
+        completed = np.ascontiguousarray(stiff.poses if every else np.asarray(stiff.poses)[good])
         mass, first, second = _platform_moments(inertia, payload)
         inputs = (
             completed,
-            np.ascontiguousarray(np.asarray(stiff.stiffness_matrix)[good]),
+            np.ascontiguousarray(stiff.stiffness_matrix if every else np.asarray(stiff.stiffness_matrix)[good]),
             *inertia.kernel_tables,
             mass,
             np.ascontiguousarray(first, dtype=np.float64),
@@ -284,7 +285,10 @@ def frequencies_many(
             float(mech.characteristic_length),
         )
         omega_squared, m_x, singular = compiled(inputs, good.size)
-        masses[good] = m_x
+        if every:
+            masses = m_x
+        else:
+            masses[good] = m_x
         status[good[singular]] = SINGULAR
         frequencies[good[~singular]] = frequencies_hz(omega_squared[~singular])
     elif good.size:
@@ -300,6 +304,8 @@ def frequencies_many(
                 np.asarray(stiff.stiffness_matrix)[keep], masses[keep], canonical=False
             )  # frequencies only
             frequencies[keep] = frequencies_hz(omega_squared)
+    for owned in (frequencies, masses):  # made here: frozen as they are, not copied
+        owned.setflags(write=False)
     return FrequencyBatchResult(
         read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses), read_only(stiff.stiffness_matrix)
     )

@@ -128,7 +128,10 @@ def worst(values: Array, kind: str) -> tuple[float, int]:
     if np.isnan(values).any():
         row = int(np.flatnonzero(np.isnan(values).any(axis=1))[0])
         return float("nan"), row
-    per_pose = values.min(axis=1) if kind == "max" else values.max(axis=1)
+    if values.shape[1] == 1:
+        per_pose = values[:, 0]
+    else:
+        per_pose = values.min(axis=1) if kind == "max" else values.max(axis=1)
     row = int(np.argmin(per_pose) if kind == "max" else np.argmax(per_pose))
     return float(per_pose[row]), row
 
@@ -144,6 +147,7 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
     poses = candidate.poses(spec.offsets)
     name, sense = spec.objective
     memo = Memo() if memo is None else memo
+    unreachable = _unreachable(candidate, poses, spec, memo)
     values = index_values(candidate, name, poses, spec, memo)
     objective, pose = worst(values, sense)
     samples = values.ravel()
@@ -167,7 +171,7 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
         samples,
         tuple(bounds),
         np.concatenate(margins) if margins else np.zeros(0),
-        _unreachable(candidate, poses, spec),
+        unreachable,
         blocks,
     )
 
@@ -179,8 +183,8 @@ def _bound_margins(c: Constraint, values: Array, scale: float | None, bounds: li
         value, pose = worst(values, "max" if kind == "min" else "min")
         bounds.append(Bound(c.index, kind, bound, value, pose))
         size = max(abs(bound), scale or 0.0, 1e-300)
-        margin = (values - bound) if kind == "min" else (bound - values)
-        margins.append(np.nan_to_num(margin.ravel() / size, nan=FAILED_MARGIN))
+        margin = ((values - bound) if kind == "min" else (bound - values)).ravel() / size
+        margins.append(margin if np.isfinite(margin).all() else np.nan_to_num(margin, nan=FAILED_MARGIN))
 
 
 def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: Memo) -> None:
@@ -217,12 +221,19 @@ def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: 
     margins.append(margin.ravel())
 
 
-def _unreachable(candidate: Candidate, poses: Array, spec: DesignSpec) -> str | None:
+def _unreachable(candidate: Candidate, poses: Array, spec: DesignSpec, memo: Memo) -> str | None:
+    """Why a pose is unreachable or singular with every limit on, or None.
+
+    Where every pose is reachable, K of this batch is the relaxed record's (the limits decide
+    the status, not K: tests), so the indices read it from ``memo`` instead of a second batch.
+    """
     mech = candidate.mechanism
     assert mech is not None
-    status = np.asarray(analyze_many(mech.batch_geometry, poses, spec.wrench).status)
+    limited = analyze_many(mech.batch_geometry, poses, spec.wrench, stiffness=True)
+    status = np.asarray(limited.status)
     bad = np.flatnonzero(status != OK)
     if bad.size == 0:
+        memo.shared.setdefault("stiffness", (np.asarray(limited.stiffness_matrix), status))
         return None
     first = int(bad[0])
     return f"workspace pose {first} is {NAMES.get(int(status[first]), 'not analysed')} with the template's limits ({bad.size} of {len(status)} poses)"

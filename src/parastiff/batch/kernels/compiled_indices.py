@@ -49,55 +49,74 @@ def _sort(values):  # pragma: no cover - compiled
         values[j + 1] = v
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _jacobi_rotation(app, aqq, apq, arp, arq):  # pragma: no cover - compiled
+    """One Jacobi rotation zeroing a_pq of a symmetric 3 x 3 (r the third index): new (a_pp, a_qq, a_pq, a_rp, a_rq).
+
+    Numerical Recipes' update (a_pp - t a_pq, a_qq + t a_pq; a_rp, a_rq by tau = s / (1 + c));
+    an a_pq below the rounding of both diagonal entries is set to zero without rotating (the
+    classic exact stop).
+    """
+    g = 100.0 * abs(apq)
+    if abs(app) + g == abs(app) and abs(aqq) + g == abs(aqq):
+        return app, aqq, 0.0, arp, arq
+    theta = (aqq - app) / (2.0 * apq)
+    t = 1.0 / (abs(theta) + np.sqrt(theta * theta + 1.0))
+    if theta < 0.0:
+        t = -t
+    c = 1.0 / np.sqrt(t * t + 1.0)
+    s = t * c
+    tau = s / (1.0 + c)
+    return app - t * apq, aqq + t * apq, 0.0, arp - s * (arq + tau * arp), arq + s * (arp - tau * arq)
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def symmetric_eigenvalues(a, out):  # pragma: no cover - compiled
-    """The eigenvalues of the symmetric n x n ``a`` (overwritten) into ``out``, ascending (cyclic Jacobi)."""
-    n = a.shape[0]
+    """The eigenvalues of the symmetric 3 x 3 ``a`` (read, upper triangle) into ``out``, ascending (cyclic Jacobi).
+
+    The six entries are kept in registers; sweeps of the three rotations until every
+    off-diagonal entry is zero (each to its own relative precision, :func:`_jacobi_rotation`).
+    """
+    a00, a01, a02, a11, a12, a22 = a[0, 0], a[0, 1], a[0, 2], a[1, 1], a[1, 2], a[2, 2]
     for _ in range(JACOBI_SWEEPS):
-        off = 0.0
-        for i in range(n):
-            for j in range(i + 1, n):
-                off += abs(a[i, j])
-        if off == 0.0:
+        if a01 == 0.0 and a02 == 0.0 and a12 == 0.0:
             break
-        for p in range(n - 1):
-            for q in range(p + 1, n):
-                apq = a[p, q]
-                g = 100.0 * abs(apq)
-                if abs(a[p, p]) + g == abs(a[p, p]) and abs(a[q, q]) + g == abs(a[q, q]):
-                    a[p, q] = 0.0  # below the rounding of both diagonal entries: the classic exact stop
-                    a[q, p] = 0.0
-                    continue
-                theta = (a[q, q] - a[p, p]) / (2.0 * apq)
-                t = 1.0 / (abs(theta) + np.sqrt(theta * theta + 1.0))
-                if theta < 0.0:
-                    t = -t
-                c = 1.0 / np.sqrt(t * t + 1.0)
-                s = t * c
-                for k in range(n):  # columns p, q
-                    akp, akq = a[k, p], a[k, q]
-                    a[k, p] = c * akp - s * akq
-                    a[k, q] = s * akp + c * akq
-                for k in range(n):  # rows p, q
-                    apk, aqk = a[p, k], a[q, k]
-                    a[p, k] = c * apk - s * aqk
-                    a[q, k] = s * apk + c * aqk
-                a[p, q] = 0.0
-                a[q, p] = 0.0
-    for i in range(n):
-        out[i] = a[i, i]
+        a00, a11, a01, a02, a12 = _jacobi_rotation(a00, a11, a01, a02, a12)
+        a00, a22, a02, a01, a12 = _jacobi_rotation(a00, a22, a02, a01, a12)
+        a11, a22, a12, a01, a02 = _jacobi_rotation(a11, a22, a12, a01, a02)
+    out[0], out[1], out[2] = a00, a11, a22
     _sort(out)
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _eigenvalues2(a, b, c):  # pragma: no cover - compiled
+    """The eigenvalues of [[a, b], [b, c]] (LAPACK's dlae2: the larger in size first, the other from the determinant)."""
+    sm, df, tb = a + c, abs(a - c), abs(b + b)
+    larger, smaller = (a, c) if abs(a) > abs(c) else (c, a)
+    if df > tb:
+        rt = df * np.sqrt(1.0 + (tb / df) ** 2)
+    elif df < tb:
+        rt = tb * np.sqrt(1.0 + (df / tb) ** 2)
+    else:
+        rt = tb * np.sqrt(2.0)
+    if sm == 0.0:
+        return 0.5 * rt, -0.5 * rt
+    rt1 = 0.5 * (sm - rt) if sm < 0.0 else 0.5 * (sm + rt)
+    return rt1, (larger / rt1) * smaller - (b / rt1) * b
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def tridiagonal_eigenvalues(a, d, e):  # pragma: no cover - compiled
     """The eigenvalues of the symmetric n x n ``a`` (overwritten) into ``d``, ascending; ``e`` an n workspace.
 
-    Householder reduction to tridiagonal form, then the implicit QL iteration (eigenvalues
-    only; Numerical Recipes' tred2 and tqli), each off-diagonal entry deflated once it is
-    below the rounding of its two diagonal neighbours. Absolute error ~ eps |a|: for a
-    condition number, not for a small eigenvalue wanted to full relative precision.
-    Returns False if an eigenvalue took more than :data:`JACOBI_SWEEPS` iterations.
+    Householder reduction to tridiagonal form (Numerical Recipes' tred2), then the root-free
+    implicit QL iteration of Pal, Walker and Kahan on the squared off-diagonal (eigenvalues
+    only, as LAPACK's dsterf: no square root in the inner loop), an off-diagonal entry
+    deflated once its square is below eps^2 |d_m d_m+1|, a last 2 x 2 block in closed form.
+    Absolute error ~ eps |a|: for a condition number, not for a small eigenvalue wanted to
+    full relative precision. Returns False if an eigenvalue took more than
+    :data:`JACOBI_SWEEPS` iterations. The squares keep the range for |a| between ~1e-150
+    and ~1e150 (the SI entries of a stiffness or a scaled mass matrix).
     """
     n = a.shape[0]
     for i in range(n - 1, 0, -1):
@@ -139,51 +158,53 @@ def tridiagonal_eigenvalues(a, d, e):  # pragma: no cover - compiled
     for i in range(n):
         d[i] = a[i, i]
     for i in range(1, n):
-        e[i - 1] = e[i]
+        e[i - 1] = e[i] * e[i]  # the root-free iteration works on the squared off-diagonal
     e[n - 1] = 0.0
-    eps = EPS
-    for low in range(n):
-        iterations = 0
-        while True:
-            m = low
-            while m < n - 1:
-                if abs(e[m]) <= eps * (abs(d[m]) + abs(d[m + 1])):
-                    break
-                m += 1
-            if m == low:
+    eps2 = EPS * EPS
+    low, iterations = 0, 0
+    while low < n:
+        m = low
+        while m < n - 1:
+            if abs(e[m]) <= eps2 * abs(d[m] * d[m + 1]):
+                e[m] = 0.0
                 break
-            iterations += 1
-            if iterations > JACOBI_SWEEPS:
-                return False
-            g = (d[low + 1] - d[low]) / (2.0 * e[low])
-            r = np.sqrt(g * g + 1.0)
-            g = d[m] - d[low] + e[low] / (g + (r if g >= 0.0 else -r))
-            s, c, p = 1.0, 1.0, 0.0
-            i = m - 1
-            deflated = False
-            while i >= low:
-                f = s * e[i]
-                b = c * e[i]
-                r = np.sqrt(f * f + g * g)
-                e[i + 1] = r
-                if r == 0.0:
-                    d[i + 1] -= p
-                    e[m] = 0.0
-                    deflated = True
-                    break
-                s = f / r
-                c = g / r
-                g = d[i + 1] - p
-                r = (d[i] - g) * s + 2.0 * c * b
-                p = s * r
-                d[i + 1] = g + p
-                g = c * r - b
-                i -= 1
-            if deflated:
-                continue
-            d[low] -= p
-            e[low] = g
-            e[m] = 0.0
+            m += 1
+        if m == low:  # d[low] is an eigenvalue
+            low += 1
+            iterations = 0
+            continue
+        if m == low + 1:  # a 2 x 2 block left: its eigenvalues in closed form
+            d[low], d[low + 1] = _eigenvalues2(d[low], np.sqrt(e[low]), d[low + 1])
+            e[low] = 0.0
+            low += 2
+            iterations = 0
+            continue
+        iterations += 1
+        if iterations > JACOBI_SWEEPS:
+            return False
+        p = d[low]  # the shift: the eigenvalue of the leading 2 x 2 nearer d[low]
+        root = np.sqrt(e[low])
+        sigma = (d[low + 1] - p) / (2.0 * root)
+        r = np.sqrt(sigma * sigma + 1.0)
+        sigma = p - root / (sigma + (r if sigma >= 0.0 else -r))
+        c, s = 1.0, 0.0
+        gamma = d[m] - sigma
+        p = gamma * gamma
+        for i in range(m - 1, low - 1, -1):
+            bb = e[i]
+            r = p + bb
+            if i != m - 1:
+                e[i + 1] = s * r
+            old_c = c
+            c = p / r
+            s = bb / r
+            old_gamma = gamma
+            alpha = d[i]
+            gamma = c * (alpha - sigma) - s * old_gamma
+            d[i + 1] = old_gamma + (alpha - gamma)
+            p = gamma * gamma / c if c != 0.0 else old_c * bb
+        e[low] = s * p
+        d[low] = sigma + gamma
     _sort(d)
     return True
 

@@ -40,8 +40,22 @@ INERTIA_TOLERANCE = 1e-12
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _leg_angles(q, projections, polynomial, gamma_factor, home_branch):  # pragma: no cover - compiled
-    """(t1, t2) turning the leg's home direction onto the unit ``q`` (TwoAxisSolver.solve_per_limb, one limb)."""
+def _unit_pair(x, y):  # pragma: no cover - compiled
+    """(cos t, sin t) of t = atan2(y, x) without the trigonometry: (1, 0) at the origin, as atan2(0, 0) = 0."""
+    r = np.sqrt(x * x + y * y)
+    if r == 0.0:
+        return 1.0, 0.0
+    return x / r, y / r
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _leg_angles(q, projections, polynomial, gamma_factor, home_branch, trig):  # pragma: no cover - compiled
+    """The cosines and sines of (t1, t2) turning the leg's home direction onto the unit ``q`` into ``trig`` (2 x 2: row = angle).
+
+    As TwoAxisSolver.solve_per_limb for one limb; each angle is atan2 of two numbers, so its
+    cosine and sine are those numbers over their norm (no atan2, sin or cos but where the two
+    branches are compared).
+    """
     x = projections[0, 0] * q[0] + projections[0, 1] * q[1] + projections[0, 2] * q[2]
     y = projections[1, 0] * q[0] + projections[1, 1] * q[1] + projections[1, 2] * q[2]
     z = projections[2, 0] * q[0] + projections[2, 1] * q[1] + projections[2, 2] * q[2]
@@ -57,35 +71,27 @@ def _leg_angles(q, projections, polynomial, gamma_factor, home_branch):  # pragm
     v0, v1, v2, v3, v4 = row(polynomial, 0), row(polynomial, 1), row(polynomial, 2), row(polynomial, 3), row(polynomial, 4)
     g0, g1, g2, g3 = row(gamma_factor, 0), row(gamma_factor, 1), row(gamma_factor, 2), row(gamma_factor, 3)
     gamma = np.sqrt(max(v4, 0.0))
-    if z * home_branch >= 0.0:
-        g = gamma * home_branch
-        return np.arctan2(v1 + g * g1, v0 + g * g0), np.arctan2(v3 + g * g3, v2 + g * g2)
-    a1 = np.arctan2(v1 + gamma * g1, v0 + gamma * g0)
-    a2 = np.arctan2(v3 + gamma * g3, v2 + gamma * g2)
-    b1 = np.arctan2(v1 - gamma * g1, v0 - gamma * g0)
-    b2 = np.arctan2(v3 - gamma * g3, v2 - gamma * g2)
-    if b1 * b1 + b2 * b2 < a1 * a1 + a2 * a2:
-        return b1, b2
-    return a1, a2
+    g = gamma * home_branch
+    if z * home_branch < 0.0:  # the branch nearer the home pose (the smaller pair of angles)
+        a1 = np.arctan2(v1 + gamma * g1, v0 + gamma * g0)
+        a2 = np.arctan2(v3 + gamma * g3, v2 + gamma * g2)
+        b1 = np.arctan2(v1 - gamma * g1, v0 - gamma * g0)
+        b2 = np.arctan2(v3 - gamma * g3, v2 - gamma * g2)
+        g = -gamma if b1 * b1 + b2 * b2 < a1 * a1 + a2 * a2 else gamma
+    trig[0, 0], trig[0, 1] = _unit_pair(v0 + g * g0, v1 + g * g1)
+    trig[1, 0], trig[1, 1] = _unit_pair(v2 + g * g2, v3 + g * g3)
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _inverse3(a, out):  # pragma: no cover - compiled
-    """The inverse of the 3 x 3 ``a`` into ``out`` (adjugate over determinant)."""
-    c00 = a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1]
-    c01 = a[1, 2] * a[2, 0] - a[1, 0] * a[2, 2]
-    c02 = a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]
-    det = a[0, 0] * c00 + a[0, 1] * c01 + a[0, 2] * c02
-    inv = 1.0 / det
-    out[0, 0] = c00 * inv
-    out[1, 0] = c01 * inv
-    out[2, 0] = c02 * inv
-    out[0, 1] = (a[0, 2] * a[2, 1] - a[0, 1] * a[2, 2]) * inv
-    out[1, 1] = (a[0, 0] * a[2, 2] - a[0, 2] * a[2, 0]) * inv
-    out[2, 1] = (a[0, 1] * a[2, 0] - a[0, 0] * a[2, 1]) * inv
-    out[0, 2] = (a[0, 1] * a[1, 2] - a[0, 2] * a[1, 1]) * inv
-    out[1, 2] = (a[0, 2] * a[1, 0] - a[0, 0] * a[1, 2]) * inv
-    out[2, 2] = (a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]) * inv
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _massive(chains):  # pragma: no cover - compiled
+    """Which joints of which legs move a body with mass or inertia (n x :data:`MAX_JOINTS`)."""
+    out = np.zeros(chains.shape[:2], dtype=np.bool_)
+    for leg in range(chains.shape[0]):
+        for k in range(chains.shape[1]):
+            out[leg, k] = chains[leg, k, 8] != 0.0
+            for q in range(12, JOINT_COLUMNS):
+                out[leg, k] = out[leg, k] or chains[leg, k, q] != 0.0
+    return out
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -100,30 +106,37 @@ def _scratch():  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _reflected_mass(chains, leg, joints, virtual, angles, tip, axis, out, scratch):  # pragma: no cover - compiled
-    """M_B (3 x 3) of one leg at one pose into ``out``: its kinetic energy with the idle freedom condensed (``scratch``: :func:`_scratch`)."""
+def _reflected_mass(chains, massive, leg, joints, virtual, trig, stretch, tip, axis, out, scratch):  # pragma: no cover - compiled
+    """M_B (3 x 3) of one leg at one pose into ``out``: its kinetic energy with the idle freedom condensed.
+
+    ``trig``: cos and sin of the closed form's two angles (:func:`_leg_angles`), ``stretch``
+    the change of length [m], ``massive`` which joints' bodies have mass (:func:`_massive`),
+    ``scratch``: :func:`_scratch`.
+    """
     columns = joints + (1 if virtual else 0)
-    rot, m_basis, _, shift, w_cols, v_cols, j_omega, j_tip, j_v, m_z, body, tmp, centre, jj, jj_inv, basis, h = scratch
-    for i in range(3):
+    rot, m_basis, _, shift, w_cols, v_cols, j_omega, j_tip, j_v, m_z, body, tmp, centre, _, jj_inv, basis, h = scratch
+    for i in range(3):  # every column below is written before it is read: only the identity and M_z start set
         shift[i] = 0.0
         for j in range(3):
             rot[i, j] = 0.0
-        for c in range(MAX_JOINTS):
-            w_cols[c, i], v_cols[c, i], j_omega[i, c], j_tip[i, c], j_v[i, c] = 0.0, 0.0, 0.0, 0.0, 0.0
-    for a in range(MAX_JOINTS):
-        for b in range(MAX_JOINTS):
-            m_z[a, b], basis[a, b], h[a, b] = 0.0, 0.0, 0.0
+    for a in range(columns):
+        for b in range(columns):
+            m_z[a, b] = 0.0
     rot[0, 0], rot[1, 1], rot[2, 2] = 1.0, 1.0, 1.0
     for k in range(joints):
         source = int(chains[leg, k, 7])
-        value = 0.0 if source == 3 else angles[source]
         ax, ay, az = chains[leg, k, 1], chains[leg, k, 2], chains[leg, k, 3]
         if chains[leg, k, 0] > 0.5:  # revolute
             for i in range(3):
                 w_cols[k, i] = rot[i, 0] * ax + rot[i, 1] * ay + rot[i, 2] * az
                 v_cols[k, i] = rot[i, 0] * chains[leg, k, 4] + rot[i, 1] * chains[leg, k, 5] + rot[i, 2] * chains[leg, k, 6] + shift[i]
-            if value != 0.0:  # exp([a]x t) = c I + s [a]x + (1 - c) a a^T (at t = 0 the identity: nothing moves)
-                s, c = np.sin(value), np.cos(value)
+            if source <= 1:
+                c, s = trig[source, 0], trig[source, 1]
+            elif source == 2:
+                c, s = np.cos(stretch), np.sin(stretch)
+            else:
+                c, s = 1.0, 0.0
+            if s != 0.0 or c != 1.0:  # exp([a]x t) = c I + s [a]x + (1 - c) a a^T (at t = 0 the identity: nothing moves)
                 v = 1.0 - c
                 t00, t01, t02 = c + v * ax * ax, v * ax * ay - s * az, v * ax * az + s * ay
                 t10, t11, t12 = v * ay * ax + s * az, c + v * ay * ay, v * ay * az - s * ax
@@ -144,13 +157,11 @@ def _reflected_mass(chains, leg, joints, virtual, angles, tip, axis, out, scratc
             for i in range(3):
                 u = rot[i, 0] * ax + rot[i, 1] * ay + rot[i, 2] * az
                 w_cols[k, i] = 0.0
+                j_omega[i, k] = 0.0
                 v_cols[k, i] = u
-                shift[i] += u * value
+                shift[i] += u * (0.0 if source == 3 else stretch if source == 2 else np.arctan2(trig[source, 1], trig[source, 0]))
                 j_tip[i, k] = u
-        massive = chains[leg, k, 8] != 0.0
-        for q in range(12, 21):
-            massive = massive or chains[leg, k, q] != 0.0
-        if not massive:  # a massless body adds nothing to M_z
+        if not massive[leg, k]:  # a massless body adds nothing to M_z
             continue
         for i in range(3):
             centre[i] = rot[i, 0] * chains[leg, k, 9] + rot[i, 1] * chains[leg, k, 10] + rot[i, 2] * chains[leg, k, 11] + shift[i]
@@ -182,13 +193,21 @@ def _reflected_mass(chains, leg, joints, virtual, angles, tip, axis, out, scratc
     if virtual:
         j_tip[0, joints], j_tip[1, joints], j_tip[2, joints] = axis[0], axis[1], axis[2]
     # particular solution J^+ = J^T (J J^T)^-1 (columns x 3) and, for four columns, the null vector
-    for i in range(3):
-        for j in range(3):
-            total = 0.0
-            for c in range(columns):
-                total += j_tip[i, c] * j_tip[j, c]
-            jj[i, j] = total
-    _inverse3(jj, jj_inv)
+    s00, s01, s02, s11, s12, s22 = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0  # J J^T, then its inverse (adjugate over determinant)
+    for c in range(columns):
+        x0, x1, x2 = j_tip[0, c], j_tip[1, c], j_tip[2, c]
+        s00 += x0 * x0
+        s01 += x0 * x1
+        s02 += x0 * x2
+        s11 += x1 * x1
+        s12 += x1 * x2
+        s22 += x2 * x2
+    c00, c01, c02 = s11 * s22 - s12 * s12, s12 * s02 - s01 * s22, s01 * s12 - s11 * s02
+    inv = 1.0 / (s00 * c00 + s01 * c01 + s02 * c02)
+    c11, c12, c22 = s00 * s22 - s02 * s02, s02 * s01 - s00 * s12, s00 * s11 - s01 * s01
+    jj_inv[0, 0], jj_inv[0, 1], jj_inv[0, 2] = c00 * inv, c01 * inv, c02 * inv
+    jj_inv[1, 0], jj_inv[1, 1], jj_inv[1, 2] = c01 * inv, c11 * inv, c12 * inv
+    jj_inv[2, 0], jj_inv[2, 1], jj_inv[2, 2] = c02 * inv, c12 * inv, c22 * inv
     for c in range(columns):
         for j in range(3):
             basis[c, j] = j_tip[0, c] * jj_inv[0, j] + j_tip[1, c] * jj_inv[1, j] + j_tip[2, c] * jj_inv[2, j]
@@ -207,25 +226,22 @@ def _reflected_mass(chains, leg, joints, virtual, angles, tip, axis, out, scratc
             )
             basis[c, 3] = minor if c % 2 == 0 else -minor
             norm += basis[c, 3] * basis[c, 3]
-        norm = np.sqrt(norm)
+        norm = 1.0 / np.sqrt(norm)
         for c in range(4):
-            basis[c, 3] /= norm
+            basis[c, 3] *= norm
     for c in range(columns):  # M_z basis, then h = basis^T (M_z basis)
         for b in range(n_basis):
             total = 0.0
             for d in range(columns):
                 total += m_z[c, d] * basis[d, b]
             m_basis[c, b] = total
-    for a in range(n_basis):
-        for b in range(n_basis):
+    for a in range(n_basis):  # h is symmetric: its upper triangle, mirrored
+        for b in range(a, n_basis):
             total = 0.0
             for c in range(columns):
                 total += basis[c, a] * m_basis[c, b]
             h[a, b] = total
-    for a in range(n_basis):
-        for b in range(a + 1, n_basis):
-            mean = 0.5 * (h[a, b] + h[b, a])
-            h[a, b], h[b, a] = mean, mean
+            h[b, a] = total
     for i in range(3):
         for j in range(3):
             out[i, j] = h[i, j]
@@ -233,8 +249,9 @@ def _reflected_mass(chains, leg, joints, virtual, angles, tip, axis, out, scratc
         trace = h[0, 0] + h[1, 1] + h[2, 2] + h[3, 3]
         if h[3, 3] > INERTIA_TOLERANCE * max(abs(trace), 1e-300):
             for i in range(3):
+                scaled = h[i, 3] / h[3, 3]
                 for j in range(3):
-                    out[i, j] -= h[i, 3] * h[j, 3] / h[3, 3]
+                    out[i, j] -= scaled * h[j, 3]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -254,7 +271,8 @@ def frequency_rows(
     tmp = np.empty((6, 6))
     eig = np.empty(6)
     work = np.empty(6)
-    angles = np.empty(3)
+    trig = np.empty((2, 2))
+    massive = _massive(chains)
     tip = np.empty(3)
     axis = np.empty(3)
     scratch = _scratch()
@@ -289,9 +307,9 @@ def frequency_rows(
             size = np.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2])
             for i in range(3):
                 axis[i] /= size
-            t1, t2 = _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg])
-            angles[0], angles[1], angles[2] = t1, t2, size - home_lengths[leg]
-            _reflected_mass(chains, leg, joint_counts[leg], virtual[leg], angles, tip, axis, m_b, scratch)
+            _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
+            stretch = size - home_lengths[leg]
+            _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
             bx, by, bz = tip[0] - poses[p, 0], tip[1] - poses[p, 1], tip[2] - poses[p, 2]
             skew = ((0.0, -bz, by), (bz, 0.0, -bx), (-by, bx, 0.0))
             for i in range(3):
@@ -351,22 +369,19 @@ def frequency_rows(
                     scaled[i, j] = masses[p, i, j] * s[i] * s[j]
             if not tridiagonal_eigenvalues(scaled, eig, work) or not eig[0] > INERTIA_TOLERANCE * eig[5]:
                 continue
-        for i in range(6):  # A = L^-1 K_sym L^-T
+        for i in range(6):  # A = L^-1 K_sym L^-T (L^-1 lower triangular; A symmetric: its lower triangle, mirrored)
             for j in range(6):
                 v = 0.0
-                for k in range(6):
+                for k in range(i + 1):
                     v += inv_lower[i, k] * 0.5 * (stiffness[p, k, j] + stiffness[p, j, k])
                 tmp[i, j] = v
         for i in range(6):
-            for j in range(6):
+            for j in range(i + 1):
                 v = 0.0
-                for k in range(6):
+                for k in range(j + 1):
                     v += tmp[i, k] * inv_lower[j, k]
                 a[i, j] = v
-        for i in range(6):
-            for j in range(i + 1, 6):
-                mean = 0.5 * (a[i, j] + a[j, i])
-                a[i, j], a[j, i] = mean, mean
+                a[j, i] = v
         if not tridiagonal_eigenvalues(a, eig, work):
             continue
         singular[p] = False

@@ -37,6 +37,7 @@ import ctypes
 import os
 import sys
 import threading
+import weakref
 from typing import Any
 
 import numpy as np
@@ -161,21 +162,17 @@ def evaluate_numba(
     poses = np.ascontiguousarray(poses, dtype=np.float64)
     if not poses.flags.writeable:  # numba would compile another specialisation for read-only input
         poses = poses.copy()
-    kernel: Any = compiled.parallel if parallel else compiled.serial
-    extra: tuple[Any, ...] = kernel_joint_ranges(geometry)
-    if geometry.offset is not None or geometry.cranks is not None:  # general legs: their closed forms beside the others (compiled_offset)
+    family, legs, extra = kernel_tables(geometry)
+    if family == "offset":  # general legs: their closed forms beside the others (compiled_offset)
         from . import compiled_offset as offset
 
-        kernel = offset.parallel if parallel else offset.serial
-        legs = offset_leg_table(geometry)
-        extra = (*extra, float(geometry.length_tolerance))
-    elif geometry.flexure is None:
-        legs = leg_table(geometry)
-    else:  # legs that carry moments: the kernel of compiled_flexure, their flexure rows beside the constants
+        kernel: Any = offset.parallel if parallel else offset.serial
+    elif family == "flexure":  # legs that carry moments: the kernel of compiled_flexure, their flexure rows beside the constants
         from . import compiled_flexure as flexure
 
         kernel = flexure.parallel if parallel else flexure.serial
-        legs = np.hstack([leg_table(geometry), geometry.flexure.table])
+    else:
+        kernel = compiled.parallel if parallel else compiled.serial
     with launch_guard() if parallel else contextlib.nullcontext():  # workqueue, or a layer not started yet: one launch at a time
         kernel(
             poses,
@@ -194,6 +191,30 @@ def evaluate_numba(
             *extra,
         )
     return out
+
+
+_TABLES: weakref.WeakKeyDictionary[Any, tuple[str, np.ndarray, tuple[Any, ...]]] = weakref.WeakKeyDictionary()
+"""Each record's kernel tables, made once (a record is frozen; keyed by identity)."""
+
+
+def kernel_tables(geometry: Any) -> tuple[str, np.ndarray, tuple[Any, ...]]:
+    """The kernel family ("plain", "offset", "flexure"), the legs' table and the trailing arguments of a record, cached per record.
+
+    The arrays are the kernels' inputs, read and never written; they stay writeable (numba
+    compiles another specialisation for read-only arrays).
+    """
+    made = _TABLES.get(geometry)
+    if made is not None:
+        return made
+    extra: tuple[Any, ...] = kernel_joint_ranges(geometry)
+    if geometry.offset is not None or geometry.cranks is not None:
+        made = ("offset", offset_leg_table(geometry), (*extra, float(geometry.length_tolerance)))
+    elif geometry.flexure is None:
+        made = ("plain", leg_table(geometry), extra)
+    else:
+        made = ("flexure", np.hstack([leg_table(geometry), geometry.flexure.table]), extra)
+    _TABLES[geometry] = made
+    return made
 
 
 def offset_leg_table(geometry: Any) -> np.ndarray:
