@@ -8,9 +8,11 @@
 - run: the two-variable gradient problem of examples/design/stewart_gough_stiffness.toml from the
   command line (``parastiff design``, the interpreter's start included);
 - with ``--nsga``: NSGA-II, 100 x 50 generations over 100 poses, two objectives, from the
-  command line (minutes).
+  command line (about a minute);
+- with ``--dask``: the same on a Dask ``LocalCluster`` of one single-threaded worker process a
+  core, started before the clock (``parastiff design --scheduler ADDRESS``).
 
-Run: .venv/bin/python benchmarks/bench_design.py [--repeat 7] [--nsga]
+Run: .venv/bin/python benchmarks/bench_design.py [--repeat 7] [--nsga] [--dask]
 
 Medians over ``--repeat`` runs after a warm-up, with the load average at the start and the
 end (the machine may be shared). Results: docs/design.md, "Speed".
@@ -57,7 +59,8 @@ def median_ms(function, repeat: int) -> tuple[float, float, float]:  # type: ign
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=7)
-    parser.add_argument("--nsga", action="store_true", help="also time NSGA-II 100 x 50 over 100 poses (minutes)")
+    parser.add_argument("--nsga", action="store_true", help="also time NSGA-II 100 x 50 over 100 poses (about a minute)")
+    parser.add_argument("--dask", action="store_true", help="and NSGA-II on a LocalCluster of one worker process a core")
     args = parser.parse_args()
     print(f"load average at the start: {os.getloadavg()[0]:.2f}; {os.cpu_count()} cores")
     base = {
@@ -103,6 +106,11 @@ def main() -> None:
     print(f"parastiff design (two variables, 9 poses) {1e3 * statistics.median(times):8.0f} ms (of 3 runs; start included)")
     if args.nsga:
         nsga(base)
+    if args.dask:
+        from distributed import LocalCluster
+
+        with LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+            nsga(base, cluster.scheduler_address)
     print(f"load average at the end: {os.getloadavg()[0]:.2f}")
 
 
@@ -115,8 +123,8 @@ def toml_text(spec: dict) -> str:  # type: ignore[type-arg]
     return "\n".join(lines) + "\n"
 
 
-def nsga(base: dict) -> None:  # type: ignore[type-arg]
-    """NSGA-II 100 x 50 over 100 poses from the command line, once."""
+def nsga(base: dict, scheduler: str | None = None) -> None:  # type: ignore[type-arg]
+    """NSGA-II 100 x 50 over 100 poses from the command line, once (on the Dask ``scheduler`` when given)."""
     import tempfile
 
     spec = {
@@ -129,15 +137,15 @@ def nsga(base: dict) -> None:  # type: ignore[type-arg]
         path = Path(folder) / "nsga.toml"
         path.write_text(toml_text(spec), encoding="utf-8")
         start = time.perf_counter()
+        where = [] if scheduler is None else ["--scheduler", scheduler]
         out = subprocess.run(
-            [sys.executable, "-m", "parastiff", "design", str(path), "--json"], check=False, capture_output=True, text=True
+            [sys.executable, "-m", "parastiff", "design", str(path), "--json", *where], check=False, capture_output=True, text=True
         )
         elapsed = time.perf_counter() - start
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
-    print(
-        f"NSGA-II 100 x 50, 100 poses               {elapsed:8.1f} s  ({result['evaluations']} candidates, {len(result['front'])} on the front)"
-    )
+    label = "NSGA-II 100 x 50, 100 poses" if scheduler is None else f"the same on {os.cpu_count()} Dask workers"
+    print(f"{label:<42}{elapsed:8.1f} s  ({result['evaluations']} candidates, {len(result['front'])} on the front)")
 
 
 if __name__ == "__main__":

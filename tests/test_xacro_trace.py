@@ -10,6 +10,7 @@ from __future__ import annotations
 import random
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from parastiff.model.build import render_template
@@ -132,3 +133,26 @@ def test_the_design_cache_runs_xacro_only_to_trace_and_to_check():
     assert isinstance(cache.replay, TemplateReplay)
     assert (cache.renders, cache.xacro_runs, cache.replay.verify) == (6, 0, 0)  # replays, the first two checked against xacro
     assert plain.xacro_runs == 6
+    # and a replayed text, parsed by the C parser once the trace's markup passed the hardened parse,
+    # loads as the same mechanism as the file parsed the hardened way: the same record, bit for bit
+    from parastiff.importing import load_mechanism_from_string
+
+    last = cache.candidate(values)
+    hardened = load_mechanism_from_string(last.urdf, source="stewart_gough", name="candidate")
+    for field in ("base_points", "platform_points", "home_pose", "min_length", "max_length"):
+        np.testing.assert_array_equal(getattr(last.mechanism.batch_geometry, field), getattr(hardened.batch_geometry, field))
+
+
+def test_an_already_parsed_text_still_has_its_numbers_checked():
+    # the parsed element skips the parse, not the check of the numbers urdfdom reads
+    from xml.etree import ElementTree
+
+    from parastiff.errors import ModelFormatError
+    from parastiff.importing import load_mechanism_from_string
+
+    text = render_template(xacro_dir() / "stewart_gough.urdf.xacro", {"limb_types": SPS}).replace(
+        '<origin rpy="0 0 0" xyz="0 0 0.43"/>', '<origin rpy="0 0 0" xyz="0 inf 0.43"/>', 1
+    )
+    assert 'xyz="0 inf 0.43"' in text
+    with pytest.raises(ModelFormatError, match="the numbers must be finite"):
+        load_mechanism_from_string(text, source="inf.urdf", parsed=ElementTree.fromstring(text))

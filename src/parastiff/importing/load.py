@@ -18,7 +18,7 @@ from xml.etree.ElementTree import Element
 
 from ..errors import InvalidInputError, ModelFormatError, ModelRepairWarning, ParastiffError
 from ..kinematics import Mechanism, load_normalized
-from ..model import ClosureSpec, ModelExtension, has_extension, parse_urdf_xml, read_extension, read_sidecar
+from ..model import ClosureSpec, ModelExtension, checked_urdf_root, has_extension, parse_urdf_xml, read_extension, read_sidecar
 from ..model.limits import read_model_text, require_regular_file, shown_path
 
 if TYPE_CHECKING:
@@ -210,9 +210,14 @@ def normalized_foreign(path: Path, module: str, sidecar: str | Path | None, pack
     return replace(normalized, notes=description.notes + normalized.notes)
 
 
-def extension_of(text: str, source: str, sidecar: str | Path | None, looked_for: Path | None = None) -> tuple[object, ModelExtension]:
-    """The parsed ``<robot>`` element and the extension, from the file's elements or the sidecar."""
-    robot = parse_urdf_xml(text, source)
+def extension_of(
+    text: str, source: str, sidecar: str | Path | None, looked_for: Path | None = None, parsed: Element | None = None
+) -> tuple[object, ModelExtension]:
+    """The parsed ``<robot>`` element and the extension, from the file's elements or the sidecar.
+
+    ``parsed``: ``text``'s root element when the caller has it (its numbers are still checked).
+    """
+    robot = parse_urdf_xml(text, source) if parsed is None else checked_urdf_root(parsed, source)
     if sidecar is not None:
         if has_extension(robot):
             raise ModelFormatError(f"{source}: has extension elements and a sidecar {sidecar} was given too; use one of them")
@@ -237,11 +242,22 @@ def normalized_description(text: str, source: str, sidecar: str | Path | None = 
 
 
 def load_mechanism_from_string(
-    text: str, source: str = "<string>", sidecar: str | Path | None = None, name: str = "mechanism", looked_for: Path | None = None
+    text: str,
+    source: str = "<string>",
+    sidecar: str | Path | None = None,
+    name: str = "mechanism",
+    looked_for: Path | None = None,
+    *,
+    parsed: Element | None = None,
 ) -> Mechanism:
-    """Load URDF text (see :func:`load_mechanism`)."""
+    """Load URDF text (see :func:`load_mechanism`).
+
+    ``parsed``: the root element of ``text`` already parsed, for text whose markup passed the
+    hardened parse before (a template's replayed output, :mod:`parastiff.synthesis.candidates`);
+    its numbers are checked as any file's.
+    """
     text, repaired = repair_declaration(text)
-    robot, extension = extension_of(text, source, sidecar, looked_for)
+    robot, extension = extension_of(text, source, sidecar, looked_for, None if repaired else parsed)
     if sidecar is None and not repaired and _complete(extension):
         try:
             return load_normalized(text, extension, source, name)

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Any
 if TYPE_CHECKING:
     from .sidecar import read_sidecar
     from .spec import ClosureSpec, LimbSpec, MaterialSpec, ModelExtension, PlatformSpec, SectionSpec
-    from .xml_extension import has_extension, parse_urdf_xml, read_extension
+    from .xml_extension import checked_urdf_root, has_extension, parse_urdf_xml, read_extension
 else:
     _LAZY = {
         "read_sidecar": ".sidecar",
@@ -22,6 +22,7 @@ else:
         "ModelExtension": ".spec",
         "PlatformSpec": ".spec",
         "SectionSpec": ".spec",
+        "checked_urdf_root": ".xml_extension",
         "has_extension": ".xml_extension",
         "parse_urdf_xml": ".xml_extension",
         "read_extension": ".xml_extension",
@@ -43,6 +44,7 @@ __all__ = [
     "ModelExtension",
     "PlatformSpec",
     "SectionSpec",
+    "checked_urdf_root",
     "has_extension",
     "parse_urdf_xml",
     "read_extension",

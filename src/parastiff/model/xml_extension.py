@@ -67,7 +67,18 @@ def parse_urdf_xml(text: str, source: str) -> Element:
             not ``<robot>``.
 
     """
-    root = parse_xml(text, source)
+    return checked_urdf_root(parse_xml(text, source), source)
+
+
+def checked_urdf_root(root: Element, source: str) -> Element:
+    """``root`` when it is a ``<robot>`` whose numbers pass :func:`check_urdf_numbers`.
+
+    For a tree already parsed (a replayed template's text, whose markup passed :func:`parse_xml`).
+
+    Raises:
+        ModelFormatError: another root element, or a number that is not finite or too large.
+
+    """
     if root.tag != "robot":
         raise ModelFormatError(f"{source}: the root element must be <robot>, found <{quoted(root.tag, 40)[1:-1]}>")
     check_urdf_numbers(root, source)
@@ -144,7 +155,10 @@ _URDF_NUMBERS: dict[str, tuple[tuple[str, int, float], ...]] = {
     "cylinder": (("radius", 1, MAX_LENGTH), ("length", 1, MAX_LENGTH)),
     "sphere": (("radius", 1, MAX_LENGTH),),
 }
-"""URDF element -> (attribute, count, largest size) of the numbers it holds that urdfdom reads."""
+"""URDF element -> (attribute, count, largest size) of the numbers it holds that urdfdom reads (infinite: any finite number)."""
+
+_LARGEST_FLOAT = 1.7976931348623157e308
+"""The largest finite float64: a bound that only infinity and NaN fail."""
 
 SMALLEST_AXIS = 1e-9
 """Shortest joint axis vector accepted (urdfdom and Pinocchio normalise it)."""
@@ -159,7 +173,8 @@ def check_urdf_numbers(robot: Element, source: str) -> None:
         spec = _URDF_NUMBERS.get(element.tag) if isinstance(element.tag, str) else None
         if spec is None:
             continue
-        for attribute, count, largest in spec:
+        for attribute, count, size in spec:
+            largest = size if size < math.inf else _LARGEST_FLOAT
             text = element.get(attribute)
             if text is None:
                 continue
@@ -167,7 +182,7 @@ def check_urdf_numbers(robot: Element, source: str) -> None:
                 values = [float(part) for part in text.split()]
             except ValueError:
                 continue
-            if not all(math.isfinite(v) and abs(v) <= largest for v in values):
+            if not all(-largest <= v <= largest for v in values):  # NaN and infinity fail both comparisons
                 bound = " and at most 1e+06 in size (the file's unit)" if largest == MAX_LENGTH else ""
                 raise ModelFormatError(f"{source}: <{element.tag} {attribute}={quoted(text)}>: the numbers must be finite{bound}")
             if element.tag == "axis" and len(values) == count and math.hypot(*values) < SMALLEST_AXIS:

@@ -6,7 +6,10 @@ so the cache runs it once, traced (:mod:`parastiff.model.xacro_trace`), and repl
 template's arithmetic for every other candidate (~1 ms: the same numbers bit for bit, its
 first replays checked against xacro's own output); a template the trace cannot follow, or a
 candidate whose comparisons in the template come out otherwise than in the traced run, is
-rendered by xacro. Each distinct set of arguments is loaded once (an LRU cache keyed by the
+rendered by xacro. A replay has the traced run's markup with other numbers in it, so once
+that markup has passed the hardened parse (:func:`parastiff.model.xml_extension.parse_xml`:
+no entities, within the limits) a replayed text is parsed by ElementTree's C parser (its
+numbers checked as any file's). Each distinct set of arguments is loaded once (an LRU cache keyed by the
 arguments' text): an optimiser's line searches, a start revisited and the report's final
 evaluation reuse it.
 
@@ -22,6 +25,8 @@ import dataclasses
 from collections import OrderedDict
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
+from xml.etree import ElementTree
+from xml.etree.ElementTree import Element
 
 import numpy as np
 from numpy.typing import NDArray
@@ -31,6 +36,7 @@ from ..errors import ParastiffError
 from ..importing import load_mechanism_from_string
 from ..model.build import render_template
 from ..model.xacro_trace import FAILED_RUN, TemplateReplay, trace_template
+from ..model.xml_extension import parse_xml
 from ..workspace.designs import ALIASES
 
 if TYPE_CHECKING:
@@ -96,6 +102,7 @@ class CandidateCache:
         self.xacro_runs = 0
         self.replay: TemplateReplay | str | None = None if replay else "replay off"
         self._traces = 0
+        self._checked: bool | None = None
         self._cache: OrderedDict[tuple[tuple[str, str], ...], Candidate] = OrderedDict()
 
     def urdf(self, arguments: dict[str, str]) -> str:
@@ -105,6 +112,10 @@ class CandidateCache:
             BuildError: xacro failed on these arguments.
 
         """
+        return self._render(arguments)[0]
+
+    def _render(self, arguments: dict[str, str]) -> tuple[str, bool]:
+        """:meth:`urdf`, and whether the text is a replay of markup the hardened parse passed."""
         name = self.spec.template.name.removesuffix(".urdf.xacro")
         if self.replay is None and self._traces < TRACE_ATTEMPTS:
             self._traces += 1
@@ -115,9 +126,19 @@ class CandidateCache:
         if isinstance(self.replay, TemplateReplay):
             text = self.replay.render(arguments, robot_name=name)
             if text is not None:
-                return text
+                return text, self._markup_checked(self.replay)
         self.xacro_runs += 1
-        return render_template(self.spec.template, arguments, robot_name=name)
+        return render_template(self.spec.template, arguments, robot_name=name), False
+
+    def _markup_checked(self, replay: TemplateReplay) -> bool:
+        """Whether the traced text (every replay's markup) passes the hardened parse; decided once."""
+        if self._checked is None:
+            try:
+                parse_xml(replay.text, self.spec.template.name)
+                self._checked = True
+            except ParastiffError:
+                self._checked = False
+        return self._checked
 
     def candidate(self, values: dict[str, float]) -> Candidate:
         """The candidate whose variables are ``values`` (the template's units)."""
@@ -128,8 +149,9 @@ class CandidateCache:
             return self._cache[key]
         self.renders += 1
         try:
-            urdf = self.urdf(arguments)
-            mech = load_mechanism_from_string(urdf, source=self.spec.template.name, name="candidate")
+            urdf, checked = self._render(arguments)
+            parsed = _fast_parse(urdf) if checked else None
+            mech = load_mechanism_from_string(urdf, source=self.spec.template.name, name="candidate", parsed=parsed)
             made = Candidate(arguments, urdf, mech, relaxed_record(mech.batch_geometry))
         except ParastiffError as exc:
             made = Candidate(arguments, "", None, None, str(exc).splitlines()[0][:300])
@@ -137,3 +159,11 @@ class CandidateCache:
         if len(self._cache) > self.size:
             self._cache.popitem(last=False)
         return made
+
+
+def _fast_parse(text: str) -> Element | None:
+    """The root element of ``text`` by ElementTree's C parser, or None if it is not well-formed (the hardened parse then says why)."""
+    try:
+        return ElementTree.fromstring(text)
+    except ElementTree.ParseError:
+        return None

@@ -109,16 +109,33 @@ def worker_cache(spec: DesignSpec) -> CandidateCache:
     return _WORKER_CACHES[key]
 
 
-def remote_objectives(spec: DesignSpec, values: dict[str, float]) -> tuple[Array, float, str | None]:
-    """:func:`objective_values` of one candidate on this process's cache: a task a Dask worker runs."""
-    return objective_values(spec, worker_cache(spec), values)
+def remote_objectives(spec: DesignSpec, points: list[dict[str, float]]) -> list[tuple[Array, float, str | None]]:
+    """:func:`objective_values` of some candidates, in order, on this process's cache: a task a Dask worker runs."""
+    cache = worker_cache(spec)
+    return [objective_values(spec, cache, values) for values in points]
+
+
+TASKS_PER_SLOT = 2
+"""A generation's candidates cut into this many tasks per worker thread (a task ~0.5 s: Dask's ~1 ms a task is then nothing)."""
+
+
+def in_order_chunks(points: list[dict[str, float]], tasks: int) -> list[list[dict[str, float]]]:
+    """``points`` cut into at most ``tasks`` consecutive runs of near-equal size (their concatenation is ``points``)."""
+    tasks = max(1, min(tasks, len(points)))
+    size, extra = divmod(len(points), tasks)
+    bounds = [0]
+    for k in range(tasks):
+        bounds.append(bounds[-1] + size + (1 if k < extra else 0))
+    return [points[a:b] for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
 
 
 def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] | None = None, scheduler: str | None = None) -> ParetoResult:
     """NSGA-II over the spec's variables (module docstring); each generation's candidates on Dask when ``scheduler`` is given.
 
-    On Dask every candidate is a task (:func:`remote_objectives`: the worker renders and
-    evaluates it), gathered in the population's order, so the front is the local run's.
+    On Dask a generation's candidates are cut into consecutive runs, :data:`TASKS_PER_SLOT` a
+    worker thread (:func:`remote_objectives`: the worker renders and evaluates them, its cache
+    and traced template kept between tasks), the spec sent to every worker once, the results
+    gathered in the population's order, so the front is the local run's.
 
     Raises:
         OptionalDependencyError: pymoo (``pip install parastiff[pareto]``) or dask.distributed is not installed.
@@ -148,7 +165,9 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] |
             if client is None:
                 outcomes = [objective_values(spec, cache, v) for v in points]
             else:
-                outcomes = client.gather(client.map(remote_objectives, [spec] * len(points), points, pure=False))
+                chunks = in_order_chunks(points, TASKS_PER_SLOT * max(1, sum(client.nthreads().values())))
+                tasks = client.map(remote_objectives, [shared_spec] * len(chunks), chunks, pure=False)
+                outcomes = [outcome for part in client.gather(tasks) for outcome in part]
                 counted[0] += len(points)
             for row, (worsts, violation, _) in enumerate(outcomes):
                 f[row] = np.where(np.isfinite(worsts), -senses * worsts, FAILED)  # pymoo minimises
@@ -159,10 +178,12 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] |
 
     counted = [0]
     client = None
+    shared_spec: Any = None
     if scheduler is not None:
         from ..workspace.distributed import connect
 
         client = connect(scheduler)
+        shared_spec = client.scatter(spec, broadcast=True)
     try:
         result = minimize(Designs(), NSGA2(pop_size=spec.population), ("n_gen", spec.generations), seed=spec.seed, verbose=False)
     finally:
