@@ -203,10 +203,9 @@ class _StackedSolver:
         """The dense matrices of the per-limb constants (n x 4 x 3, n x 5 x 8, n x 4 x 8)."""
         n = projections.shape[0]
         limb = np.arange(n)
-        projection = np.zeros((4 * n, 3 * n))
-        for k in range(4):
-            for j in range(3):
-                projection[k * n + limb, 3 * limb + j] = projections[:, k, j]
+        blocks = np.zeros((4, n, n, 3))  # row k n + i, column 3 i' + j: limb i's block where i' = i
+        blocks[:, limb, limb, :] = projections.transpose(1, 0, 2)
+        projection = blocks.reshape(4 * n, 3 * n)
         # output rows (blocks of n): Im t1, Im t2, Re t1, Re t2, gamma^2 from the polynomial; then gamma's factors.
         ones = np.ones(n)
         rows = [(polynomial, 1, ones), (polynomial, 3, ones), (polynomial, 0, ones), (polynomial, 2, ones), (polynomial, 4, ones)]
@@ -216,12 +215,13 @@ class _StackedSolver:
             (gamma_factor, 0, home_branch),
             (gamma_factor, 2, home_branch),
         ]
-        evaluation = np.zeros((10 * n, 1 + 7 * n))
+        constant = np.zeros((10, n))
+        features = np.zeros((10, n, 7, n))  # row block n + i, column 1 + f n + i' (feature f + 1 of limb i where i' = i)
         for block, (table, row, sign) in enumerate(rows):
-            evaluation[block * n + limb, 0] = table[:, row, 0] * sign
-            for feature in range(1, 8):
-                evaluation[block * n + limb, 1 + (feature - 1) * n + limb] = table[:, row, feature] * sign
-        evaluation[9 * n + limb, 1 + 2 * n + limb] = home_branch  # z times the home branch's sign
+            constant[block] = table[:, row, 0] * sign
+            features[block, limb, :, limb] = table[:, row, 1:8] * sign[:, None]
+        features[9, limb, 2, limb] = home_branch  # z times the home branch's sign
+        evaluation = np.hstack([constant.reshape(10 * n, 1), features.reshape(10 * n, 7 * n)])
         return cls(n, projection, evaluation, home_branch, bool(valid.all()))
 
     def project(self, q: Rows) -> NDArray[np.float64]:

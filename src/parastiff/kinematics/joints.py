@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -10,6 +11,7 @@ from numpy.typing import NDArray
 
 from ..conventions import PRISMATIC_KINDS, REVOLUTE_KINDS
 from ..errors import ModelTopologyError
+from ..spatial import norm
 
 
 @dataclass(frozen=True)
@@ -76,26 +78,30 @@ def joint_kind(model: pin.Model, joint_id: int) -> str | None:
 
 def joint_axis(model: pin.Model, data: pin.Data, joint_id: int) -> JointAxis:
     """The axis of a 1-DOF joint at the configuration held in ``data`` (after forward kinematics)."""
-    kind = joint_kind(model, joint_id)
-    assert kind is not None
     motion = model.joints[joint_id]
+    short = motion.shortname()
+    kind = "R" if short in REVOLUTE_KINDS else "P" if short in PRISMATIC_KINDS else None
+    assert kind is not None
     placement = data.oMi[joint_id]
     # The joint's motion subspace in its own frame, from a unit velocity.
-    local = _local_axis(motion)
+    local = _local_axis(motion, short)
     direction = placement.rotation @ local
-    size = float(np.linalg.norm(direction))
-    if not (np.isfinite(size) and size > 0.0 and np.isfinite(placement.translation).all()):
+    translation = placement.translation
+    size = norm(direction)
+    if not (math.isfinite(size) and size > 0.0 and np.isfinite(translation).all()):
         raise ModelTopologyError(
             f"joint {model.names[joint_id][:40]!r}: its axis direction {np.round(local, 6).tolist()} or origin is zero or not finite"
         )
-    return JointAxis(joint_id, model.names[joint_id], kind, direction / np.linalg.norm(direction), placement.translation.copy())
+    return JointAxis(joint_id, model.names[joint_id], kind, direction / size, translation.copy())
 
 
-def _local_axis(joint: pin.JointModel) -> NDArray[np.float64]:
-    short = joint.shortname()
+_UNIT_AXES = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
+
+
+def _local_axis(joint: pin.JointModel, short: str) -> NDArray[np.float64]:
     if short.endswith("Unaligned"):
         return np.asarray(joint.extract().axis, dtype=np.float64).copy()
-    return np.eye(3)["XYZ".index(short[-1])]
+    return np.array(_UNIT_AXES[short[-1]])
 
 
 def common_point(axes: tuple[JointAxis, ...]) -> tuple[NDArray[np.float64], float]:
@@ -109,7 +115,7 @@ def common_point(axes: tuple[JointAxis, ...]) -> tuple[NDArray[np.float64], floa
         a += p
         b += p @ axis.point
     point = np.asarray(np.linalg.lstsq(a, b, rcond=None)[0], dtype=np.float64)
-    distance = max(float(np.linalg.norm(p @ (point - axis.point))) for p, axis in zip(projectors, axes, strict=True))
+    distance = max(norm(p @ (point - axis.point)) for p, axis in zip(projectors, axes, strict=True))
     return point, distance
 
 

@@ -10,7 +10,7 @@ import pinocchio as pin
 from ..errors import AssemblyError, InvalidInputError, LimbTypeError, ModelTopologyError
 from ..model import ModelExtension
 from ..model.spec import DEFAULT_AXIS_TOLERANCE, ClosureSpec, LimbSpec
-from ..spatial import cross
+from ..spatial import cross, norm
 from ..stiffness.legs import Segment
 from ..validation import listed, quoted
 from .closure_gap import closure_angles, closure_gaps
@@ -131,8 +131,9 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
     if stray:
         raise ModelTopologyError(f"{source}: joints {listed(model.names[j] for j in sorted(stray))} belong to no limb")
 
-    gaps = closure_gaps(model, model.createData(), constraint_models, q0)
-    angles = closure_angles(model, model.createData(), constraint_models, q0)
+    data = model.createData()  # every frame is added by now: one data for the closures' check and the home geometry
+    gaps = closure_gaps(model, data, constraint_models, q0)
+    angles = closure_angles(model, data, constraint_models, q0)
     open_closures = {
         extension.closures[i].name: float(g)
         for i, (g, a) in enumerate(zip(gaps, angles, strict=True))
@@ -150,7 +151,6 @@ def _assemble(model: pin.Model, extension: ModelExtension, source: str, name: st
             f"{source}: {gaps_listed} at the zero configuration (at most {ASSEMBLY_TOLERANCE:g} m); the URDF must be assembled at q = 0",
             gaps=open_closures,
         )
-    data = model.createData()
     pin.framesForwardKinematics(model, data, q0)
     home = data.oMf[platform_frame]
     limbs = [_with_home_geometry(limb, data, home) for limb in limbs]
@@ -226,7 +226,7 @@ def axis_tolerance(model: pin.Model, data: pin.Data, extension: ModelExtension) 
     """Distance [m] within which joint axes meet: the extension's, or 1e-5 x the largest joint-origin distance from the base origin."""
     if extension.axis_tolerance is not None:
         return float(extension.axis_tolerance)
-    reach = max((float(np.linalg.norm(data.oMi[j].translation)) for j in range(1, model.njoints)), default=0.0)
+    reach = max((norm(data.oMi[j].translation) for j in range(1, model.njoints)), default=0.0)
     return DEFAULT_AXIS_TOLERANCE * max(reach, 1e-3)
 
 
@@ -375,7 +375,7 @@ def _slide_misses(model: pin.Model, data: pin.Data, groups: list[JointGroup], en
     else:
         b = (data.oMi[end_body.parentJoint] * end_body.placement).act(np.asarray(end_point, dtype=np.float64))
     u = slide.direction
-    return max(float(np.linalg.norm(cross(point - slide.point, u))) for point in (a, b))
+    return max(norm(cross(point - slide.point, u)) for point in (a, b))
 
 
 def _with_end_frame(model: pin.Model, limb: Limb, end: tuple[int, np.ndarray]) -> Limb:
@@ -391,7 +391,7 @@ def _with_home_geometry(limb: Limb, data: pin.Data, home: pin.SE3) -> Limb:
     return _replace(
         limb,
         platform_point_local=home.actInv(b).copy(),
-        home_length=float(np.linalg.norm(b - limb.base_point)),
+        home_length=norm(b - limb.base_point),
     )
 
 

@@ -19,7 +19,7 @@ from ..errors import InvalidInputError, ParastiffError, UnknownNameError
 from ..model import ModelExtension
 from ..readonly import read_only
 from ..screws import twist_rank
-from ..spatial import Pose
+from ..spatial import Pose, norm
 from ..stiffness.legs import leg_component_record, segment_floor
 from ..stiffness.two_force import TwoForceLimbs
 from ..validation import finite_vector
@@ -142,7 +142,7 @@ class Mechanism:
         self.closed_form = ClosedFormStart.of(
             self.model, self.limbs, home.rotation.copy(), home.translation.copy(), self._floating(), self.limb_columns[:2]
         )
-        radii = [float(np.linalg.norm(limb.platform_point_local)) for limb in self.limbs]
+        radii = [norm(limb.platform_point_local) for limb in self.limbs]
         self.characteristic_length = max(float(np.mean(radii)), 1e-3)
 
     def _floating(self) -> FloatingPlatform | None:

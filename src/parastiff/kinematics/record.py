@@ -113,12 +113,13 @@ def joint_ranges(mech: Mechanism) -> JointRanges | None:
     axes = np.zeros((n, 3, 3))
     low, high = np.full((n, 2), -np.inf), np.full((n, 2), np.inf)
     names = []
+    by_q = _joint_names(model)
     for i in range(n):
         a1, a2, e = start.solver.axis1[i], start.solver.axis2[i], home[i]
         sign = 1.0 if float(cross(a2, e) @ a1) >= 0.0 else -1.0
         axes[i] = (a1, a2, sign * e)
         pair = (int(start.q_index1[i]), int(start.q_index2[i]))
-        names.append(tuple(_joint_name(model, q) for q in pair))
+        names.append(tuple(by_q.get(q, f"q[{q}]") for q in pair))
         if mech.limbs[i].general:
             continue  # a general leg's joints are checked on q (Mechanism.general_joint_limits, OffsetCardans)
         if max(abs(float(a1 @ a2)), abs(float(a1 @ e)), abs(float(a2 @ e))) > ORTHOGONAL:
@@ -146,12 +147,12 @@ def _binding(cone: float | None) -> float:
     return np.inf if cone is None or cone >= np.pi else float(cone)
 
 
-def _joint_name(model: Any, q_index: int) -> str:
-    """The name of the joint whose coordinate is q[q_index]."""
+def _joint_names(model: Any) -> dict[int, str]:
+    """The name of the joint whose coordinate is q[i], by i (the first such joint)."""
+    names: dict[int, str] = {}
     for joint_id in range(1, model.njoints):
-        if model.joints[joint_id].idx_q == q_index:
-            return str(model.names[joint_id])
-    return f"q[{q_index}]"
+        names.setdefault(int(model.joints[joint_id].idx_q), str(model.names[joint_id]))
+    return names
 
 
 AXIS_ACROSS_SLIDE = 1e-9

@@ -335,24 +335,34 @@ class TemplateReplay:
     guards: tuple[tuple[Callable[..., Any], tuple[Any, ...], Any], ...]
     verify: int = 2
     disabled: str | None = None
+    _program: Callable[[list[float]], list[float] | None] | None = field(default=None, init=False, repr=False, compare=False)
+    _pieces: tuple[tuple[str, ...], tuple[tuple[bool, int], ...]] | None = field(default=None, init=False, repr=False, compare=False)
+
+    def __getstate__(self) -> dict[str, Any]:
+        """The replay without its compiled program (remade on first use where it is unpickled)."""
+        state = dict(self.__dict__)
+        state["_program"] = None
+        return state
 
     def values(self, arguments: Mapping[str, str]) -> list[float] | None:
-        """Every recorded value at ``arguments`` (the free ones' text parsed as xacro does), or None where the replay does not hold."""
+        """Every recorded value at ``arguments`` (the free ones' text parsed as xacro does), or None where the replay does not hold.
+
+        The recorded operations and comparisons run as one straight-line Python function made
+        from the tape on first use (:func:`_straight_line`): the same functions on the same
+        floats in the same order as the loop over the tape, without its dispatch.
+        """
         computed: list[float] = []
         for name in self.free:
             root = _literal(arguments[name])
             if not isinstance(root, float):
                 return None
             computed.append(root)
+        if self._program is None:
+            self._program = _straight_line(len(self.free), self.operations, self.guards)
         try:
-            for function, refs in self.operations[len(self.free) :]:
-                computed.append(function(*(computed[r.index] if isinstance(r, _Ref) else r for r in refs)))
-            for function, refs, outcome in self.guards:
-                if function(*(computed[r.index] if isinstance(r, _Ref) else r for r in refs)) != outcome:
-                    return None
+            return self._program(computed)
         except (ArithmeticError, ValueError, TypeError):
             return None
-        return computed
 
     def render(self, arguments: Mapping[str, str], robot_name: str | None = None) -> str | None:
         """The URDF xacro writes for ``arguments``, or None where the replay does not hold (the caller runs xacro).
@@ -365,12 +375,15 @@ class TemplateReplay:
         if computed is None:
             return None
         texts = [arguments[name] for name in self.free]
-
-        def number(found: re.Match[str]) -> str:
-            kind, k = found.group(1), int(found.group(2))
-            return texts[k] if kind == "arg" else str(computed[k])
-
-        text = TOKEN.sub(number, self.text)
+        if self._pieces is None:  # the text cut at its tokens: literal, token, literal, ..., literal
+            split = TOKEN.split(self.text)
+            self._pieces = (tuple(split[0::3]), tuple((kind == "arg", int(k)) for kind, k in zip(split[1::3], split[2::3], strict=True)))
+        literals, tokens = self._pieces
+        out = [literals[0]]
+        for (is_argument, k), literal in zip(tokens, literals[1:], strict=True):
+            out.append(texts[k] if is_argument else str(computed[k]))
+            out.append(literal)
+        text = "".join(out)
         if robot_name is not None:
             text = re.sub(r'(<robot\b[^>]*?\bname=")[^"]*(")', lambda m: m.group(1) + robot_name + m.group(2), text, count=1)
         if self.verify > 0:
@@ -381,6 +394,39 @@ class TemplateReplay:
                 self.disabled = "a replay differed from xacro's output"
                 return None
         return text
+
+
+def _straight_line(
+    roots: int,
+    operations: tuple[tuple[Callable[..., Any], tuple[Any, ...]], ...],
+    guards: tuple[tuple[Callable[..., Any], tuple[Any, ...], Any], ...],
+) -> Callable[[list[float]], list[float] | None]:
+    """The tape as one function: ``roots`` values in, every recorded value out, or None where a comparison comes out otherwise.
+
+    Value k is the local ``v<k>``; every function, constant and outcome is a name of the
+    function's namespace (no constant is written as text).
+    """
+    namespace: dict[str, Any] = {}
+
+    def operand(o: Any) -> str:
+        if isinstance(o, _Ref):
+            return f"v{o.index}"
+        name = f"k{len(namespace)}"
+        namespace[name] = o
+        return name
+
+    lines = ["def replay(computed):"]
+    lines += [f"    v{k} = computed[{k}]" for k in range(roots)]
+    for k, (function, refs) in enumerate(operations[roots:], start=roots):
+        namespace[f"f{k}"] = function
+        lines.append(f"    v{k} = f{k}({', '.join(operand(r) for r in refs)})")
+    for j, (function, refs, outcome) in enumerate(guards):
+        namespace[f"g{j}"], namespace[f"o{j}"] = function, outcome
+        lines.append(f"    if g{j}({', '.join(operand(r) for r in refs)}) != o{j}:")
+        lines.append("        return None")
+    lines.append(f"    return [{', '.join(f'v{k}' for k in range(len(operations)))}]")
+    exec(compile("\n".join(lines), "<xacro replay>", "exec"), namespace)  # noqa: S102 - code made from the tape's own indices and names
+    return namespace["replay"]
 
 
 def _literal(text: str) -> Any:

@@ -169,6 +169,9 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] |
                 tasks = client.map(remote_objectives, [shared_spec] * len(chunks), chunks, pure=False)
                 outcomes = [outcome for part in client.gather(tasks) for outcome in part]
                 counted[0] += len(points)
+            evaluated.update(  # the front is of the last population, every member evaluated in some generation: not again
+                (tuple(point.values()), outcome) for point, outcome in zip(points, outcomes, strict=True)
+            )
             for row, (worsts, violation, _) in enumerate(outcomes):
                 f[row] = np.where(np.isfinite(worsts), -senses * worsts, FAILED)  # pymoo minimises
                 g[row, 0] = violation
@@ -177,6 +180,7 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] |
                 progress(cache.renders + counted[0], spec.population * spec.generations)
 
     counted = [0]
+    evaluated: dict[tuple[float, ...], tuple[Array, float, str | None]] = {}
     client = None
     shared_spec: Any = None
     if scheduler is not None:
@@ -192,7 +196,9 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] |
     points: list[ParetoPoint] = []
     xs = np.atleast_2d(result.X) if result.X is not None else np.zeros((0, len(spec.names)))
     for x in xs:
-        worsts, violation, _ = objective_values(spec, cache, values_of(x))
+        chosen = values_of(x)
+        known = evaluated.get(tuple(chosen.values()))
+        worsts, violation, _ = known if known is not None else objective_values(spec, cache, chosen)
         if violation <= 0.0:
             points.append(ParetoPoint(values_of(x), dict(zip(spec.pareto, (float(v) for v in worsts), strict=True))))
     points.sort(key=lambda p: p.objectives[spec.pareto[0]])
