@@ -17,6 +17,7 @@ from parastiff.workspace.map_indices import clearance_pairs, leg_table_numpy, st
 
 pytest.importorskip("numba")
 from parastiff.batch.kernels.compiled_indices import (  # noqa: E402
+    block_eigenvalues,
     leg_table,
     stiffness_table,
     symmetric_eigenvalues,
@@ -80,6 +81,26 @@ def test_the_symmetric_eigensolvers_against_lapack_over_random_spectra():
             jacobi = np.empty(3)
             symmetric_eigenvalues(a.copy(), jacobi)
             assert np.abs(jacobi - reference).max() <= 1e-14 * scale
+
+
+def test_the_interleaved_block_eigenvalues_are_each_blocks_own_jacobi():
+    # the two blocks' rotations run interleaved (for the processor to overlap them); a block
+    # that has converged is left as it is, so each block's eigenvalues are its lone run's, bit for bit
+    rng = np.random.default_rng(3)
+    for trial in range(200):
+        q, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+        spectrum = 10 ** rng.uniform(-3, 9, 6)
+        if trial % 4 == 0:
+            spectrum[1] = spectrum[0]  # a repeated pair, as a symmetric platform's K at home
+        k = (q * spectrum) @ q.T
+        k = 0.5 * (k + k.T)
+        if trial % 5 == 0:
+            k[3:, 3:] = np.diag(np.diag(k[3:, 3:]))  # one block already diagonal: it converges at once, the other not
+        both, alone = np.empty(6), np.empty(3)
+        block_eigenvalues(k, both)
+        for b in range(2):
+            symmetric_eigenvalues(k[3 * b : 3 * b + 3, 3 * b : 3 * b + 3].copy(), alone)
+            np.testing.assert_array_equal(both[3 * b : 3 * b + 3], alone)
 
 
 @pytest.mark.parametrize("name", MODELS)

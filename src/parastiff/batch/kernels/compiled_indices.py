@@ -88,6 +88,32 @@ def symmetric_eigenvalues(a, out):  # pragma: no cover - compiled
     _sort(out)
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def block_eigenvalues(k, out):  # pragma: no cover - compiled
+    """The eigenvalues of K_tt and of K_rr (the diagonal 3 x 3 blocks of the 6 x 6 ``k``) into ``out`` (6: each block's ascending).
+
+    :func:`symmetric_eigenvalues` of both blocks with their rotations interleaved: the two
+    chains of square roots and divisions are independent, so the processor overlaps them.
+    A block that has converged rotates no more (a zero a_pq is a rotation's exact no-op), so
+    each block's numbers are those of its own Jacobi run.
+    """
+    a00, a01, a02, a11, a12, a22 = k[0, 0], k[0, 1], k[0, 2], k[1, 1], k[1, 2], k[2, 2]
+    b00, b01, b02, b11, b12, b22 = k[3, 3], k[3, 4], k[3, 5], k[4, 4], k[4, 5], k[5, 5]
+    for _ in range(JACOBI_SWEEPS):
+        if a01 == 0.0 and a02 == 0.0 and a12 == 0.0 and b01 == 0.0 and b02 == 0.0 and b12 == 0.0:
+            break
+        a00, a11, a01, a02, a12 = _jacobi_rotation(a00, a11, a01, a02, a12)
+        b00, b11, b01, b02, b12 = _jacobi_rotation(b00, b11, b01, b02, b12)
+        a00, a22, a02, a01, a12 = _jacobi_rotation(a00, a22, a02, a01, a12)
+        b00, b22, b02, b01, b12 = _jacobi_rotation(b00, b22, b02, b01, b12)
+        a11, a22, a12, a01, a02 = _jacobi_rotation(a11, a22, a12, a01, a02)
+        b11, b22, b12, b01, b02 = _jacobi_rotation(b11, b22, b12, b01, b02)
+    out[0], out[1], out[2] = a00, a11, a22
+    out[3], out[4], out[5] = b00, b11, b22
+    _sort(out[:3])
+    _sort(out[3:])
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _eigenvalues2(a, b, c):  # pragma: no cover - compiled
     """The eigenvalues of [[a, b], [b, c]] (LAPACK's dlae2: the larger in size first, the other from the determinant)."""
@@ -243,9 +269,8 @@ def inverse_diagonal(k, m, out):  # pragma: no cover - compiled
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
     """Rows ``start:stop`` of :func:`stiffness_table` into ``out``."""
-    block = np.empty((3, 3))
     whole = np.empty((6, 6))
-    eig3 = np.empty(3)
+    eig_blocks = np.empty(6)
     eig6 = np.empty(6)
     diag = np.empty(6)
     work = np.empty((6, 12))
@@ -261,14 +286,11 @@ def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
                     finite = False
         if not finite:
             continue
-        for b in range(2):
-            for i in range(3):
-                for j in range(3):
-                    block[i, j] = k[p, 3 * b + i, 3 * b + j]
-            symmetric_eigenvalues(block, eig3)
-            for i in range(3):
-                out[p, 3 * b + i] = eig3[i]
-            out[p, 6 + b] = eig3[2] / eig3[0]
+        block_eigenvalues(k[p], eig_blocks)
+        for i in range(6):
+            out[p, i] = eig_blocks[i]
+        out[p, 6] = eig_blocks[2] / eig_blocks[0]
+        out[p, 7] = eig_blocks[5] / eig_blocks[3]
         for i in range(6):
             for j in range(6):
                 whole[i, j] = k[p, i, j] * s[i] * s[j]
