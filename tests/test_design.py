@@ -440,3 +440,15 @@ def test_eigenvalue_derivatives_along_eigenvectors_agree_with_central_difference
         step[j] = 1e-5
         central[:, j] = (problem.samples(u + step) - problem.samples(u - step)) / 2e-5
     assert np.abs(forward - central).max() < 100 * STEP * np.abs(central).max()
+
+
+def test_the_worst_value_is_the_first_nan_where_there_is_one():
+    from parastiff.synthesis.evaluate import worst
+
+    values = np.array([[3.0, 1.0], [2.0, 5.0], [np.nan, 4.0], [0.5, 9.0], [7.0, np.nan]])
+    for kind in ("max", "min"):
+        value, row = worst(values, kind)
+        assert np.isnan(value) and row == 2  # a pose not analysed is the worst, the first of them reported
+    clean = values[[0, 1, 3]]
+    assert worst(clean, "max") == (0.5, 2) and worst(clean, "min") == (9.0, 2)
+    assert worst(clean[:, :1], "max") == (0.5, 2) and worst(clean[:, 1:], "min") == (9.0, 2)

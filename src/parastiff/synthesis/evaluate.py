@@ -125,14 +125,11 @@ def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpe
 
 def worst(values: Array, kind: str) -> tuple[float, int]:
     """The worst value of N x m ``values`` for a ``kind`` ("max": the smallest is worst) and its pose; NaN counts as worst."""
-    if np.isnan(values).any():
-        row = int(np.flatnonzero(np.isnan(values).any(axis=1))[0])
-        return float("nan"), row
     if values.shape[1] == 1:
         per_pose = values[:, 0]
-    else:
+    else:  # a row's min and max are NaN where it holds one
         per_pose = values.min(axis=1) if kind == "max" else values.max(axis=1)
-    row = int(np.argmin(per_pose) if kind == "max" else np.argmax(per_pose))
+    row = int(np.argmin(per_pose) if kind == "max" else np.argmax(per_pose))  # numpy's argmin and argmax stop at the first NaN
     return float(per_pose[row]), row
 
 
