@@ -125,12 +125,22 @@ def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpe
 
 def worst(values: Array, kind: str) -> tuple[float, int]:
     """The worst value of N x m ``values`` for a ``kind`` ("max": the smallest is worst) and its pose; NaN counts as worst."""
-    if values.shape[1] == 1:
-        per_pose = values[:, 0]
-    else:  # a row's min and max are NaN where it holds one
-        per_pose = values.min(axis=1) if kind == "max" else values.max(axis=1)
+    per_pose = row_extremes(values, np.minimum if kind == "max" else np.maximum)
     row = int(np.argmin(per_pose) if kind == "max" else np.argmax(per_pose))  # numpy's argmin and argmax stop at the first NaN
     return float(per_pose[row]), row
+
+
+def row_extremes(values: Array, extreme: np.ufunc) -> Array:
+    """Each row's smallest (``np.minimum``) or largest (``np.maximum``) value of N x m ``values``, NaN where the row holds one.
+
+    A running extreme over the columns: the values of ``values.min(axis=1)`` (the extreme is
+    exact), several times faster for the few columns of an index (a reduction along a short
+    last axis is numpy's slow case).
+    """
+    out = np.array(values[:, 0])
+    for j in range(1, values.shape[1]):
+        extreme(out, values[:, j], out=out)
+    return out
 
 
 def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.0, memo: Memo | None = None) -> Evaluation:
@@ -196,7 +206,7 @@ def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds
     stroke = np.maximum(high - low, 1e-9)
     for kind, limit in (("min", low), ("max", high)):
         margin = (lengths - limit) / stroke if kind == "min" else (limit - lengths) / stroke
-        row, col = np.unravel_index(int(np.argmin(margin)), margin.shape)
+        row, col = divmod(int(np.argmin(margin)), margin.shape[1])
         bounds.append(Bound("leg_length", kind, float(limit[col]), float(lengths[row, col]), int(row)))
         margins.append(margin.ravel())
 
@@ -213,7 +223,7 @@ def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: 
         return
     angles = index_values(candidate, "joint_angle", poses, spec, memo)[:, limited]
     margin = np.radians(cones[limited] - angles)
-    row, col = np.unravel_index(int(np.argmin(margin)), margin.shape)
+    row, col = divmod(int(np.argmin(margin)), margin.shape[1])
     bounds.append(Bound("joint_angle", "max", float(cones[limited][col]), float(angles[row, col]), int(row)))
     margins.append(margin.ravel())
 
