@@ -18,6 +18,7 @@ from parastiff.workspace.map_indices import clearance_pairs, leg_table_numpy, st
 pytest.importorskip("numba")
 from parastiff.batch.kernels.compiled_indices import (  # noqa: E402
     block_eigenvalues,
+    inverse_diagonal_cholesky,
     leg_table,
     stiffness_table,
     symmetric_eigenvalues,
@@ -81,6 +82,24 @@ def test_the_symmetric_eigensolvers_against_lapack_over_random_spectra():
             jacobi = np.empty(3)
             symmetric_eigenvalues(a.copy(), jacobi)
             assert np.abs(jacobi - reference).max() <= 1e-14 * scale
+
+
+def test_the_directional_stiffness_by_cholesky_and_by_gauss_jordan_where_k_is_not_positive_definite():
+    # Cholesky's (K^-1)_jj against numpy's inverse over random positive definite K (condition up
+    # to 1e6: both within ~eps times the condition of the truth, 8e-12 measured, asserted 1e-9);
+    # an indefinite K goes to Gauss-Jordan
+    rng = np.random.default_rng(8)
+    lower, column, out = np.zeros((6, 6)), np.empty(6), np.empty(6)
+    for _ in range(100):
+        q, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+        k = (q * 10 ** rng.uniform(0, 6, 6)) @ q.T
+        k = 0.5 * (k + k.T)
+        assert inverse_diagonal_cholesky(k, lower, column, out)
+        np.testing.assert_allclose(out, np.diag(np.linalg.inv(k)), rtol=1e-9)
+    indefinite = np.diag([1e8, -2e8, 3e8, 1e4, 2e4, 3e4])
+    assert not inverse_diagonal_cholesky(indefinite, lower, column, out)
+    table = stiffness_table(indefinite[None], 0.2)
+    np.testing.assert_allclose(table[0, 9:], 1.0 / np.diag(np.linalg.inv(indefinite)), rtol=1e-15)  # a diagonal: exact
 
 
 def test_the_interleaved_block_eigenvalues_are_each_blocks_own_jacobi():

@@ -3,8 +3,8 @@
 - :func:`stiffness_table`: from K of every pose (N x 6 x 6 [SI]) the columns of
   :data:`STIFFNESS_COLUMNS`: the eigenvalues of K_tt and K_rr (ascending, cyclic Jacobi
   to convergence: each to its own relative precision), their ratios, the condition number
-  of S K S (S scaling rotations by the characteristic length; Householder and QL) and the directional stiffness 1 / (K^-1)_jj (Gauss-Jordan
-  with partial pivoting); a row of NaN where K holds a NaN or is singular.
+  of S K S (S scaling rotations by the characteristic length; Householder and QL) and the directional stiffness 1 / (K^-1)_jj (Cholesky,
+  Gauss-Jordan with partial pivoting where K is not positive definite); a row of NaN where K holds a NaN or is singular.
 - :func:`leg_table`: from the legs' joint centres and N poses, every leg's length |A_i B_i|
   [m], every joint's deflection from its neutral axis [rad] (the leg's direction at home in
   the frame of the body the joint sits on) and the smallest distance between two legs'
@@ -236,6 +236,39 @@ def tridiagonal_eigenvalues(a, d, e):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
+def inverse_diagonal_cholesky(k, lower, column, out):  # pragma: no cover - compiled
+    """The diagonal of the inverse of the 6 x 6 ``k`` by Cholesky into ``out``; False where ``k`` is not positive definite.
+
+    K = L L^T, then (K^-1)_cc = sum_r (L^-1)_rc^2, each column of L^-1 by forward
+    substitution (``lower`` 6 x 6 and ``column`` 6 workspaces): a third of Gauss-Jordan's work.
+    """
+    n = 6
+    for j in range(n):
+        d = k[j, j]
+        for m in range(j):
+            d -= lower[j, m] * lower[j, m]
+        if not d > 0.0:
+            return False
+        lower[j, j] = np.sqrt(d)
+        for i in range(j + 1, n):
+            v = k[i, j]
+            for m in range(j):
+                v -= lower[i, m] * lower[j, m]
+            lower[i, j] = v / lower[j, j]
+    for c in range(n):
+        column[c] = 1.0 / lower[c, c]
+        total = column[c] * column[c]
+        for r in range(c + 1, n):
+            v = 0.0
+            for m in range(c, r):
+                v -= lower[r, m] * column[m]
+            column[r] = v / lower[r, r]
+            total += column[r] * column[r]
+        out[c] = total
+    return True
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def inverse_diagonal(k, m, out):  # pragma: no cover - compiled
     """The diagonal of the inverse of the 6 x 6 ``k`` (Gauss-Jordan, partial pivoting; ``m`` a 6 x 12 workspace) into ``out``; False if singular."""
     n = 6
@@ -275,6 +308,8 @@ def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
     diag = np.empty(6)
     work = np.empty((6, 12))
     work6 = np.empty(6)
+    lower = np.zeros((6, 6))
+    column = np.empty(6)
     s = np.array([1.0, 1.0, 1.0, 1.0 / length, 1.0 / length, 1.0 / length])
     for p in range(start, stop):
         for c in range(STIFFNESS_COLUMNS):
@@ -300,7 +335,7 @@ def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
                 largest = max(largest, abs(eig6[i]))
                 smallest = min(smallest, abs(eig6[i]))
             out[p, 8] = largest / smallest
-        if inverse_diagonal(k[p], work, diag):
+        if inverse_diagonal_cholesky(k[p], lower, column, diag) or inverse_diagonal(k[p], work, diag):
             for i in range(6):
                 out[p, 9 + i] = 1.0 / diag[i]
 
