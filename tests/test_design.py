@@ -387,6 +387,21 @@ def test_a_pareto_run_on_dask_gives_the_local_front():
     assert [p.objectives for p in remote.front] == [p.objectives for p in local.front]  # the same candidates, the same numbers
 
 
+def test_a_cluster_without_workers_ends_the_design_in_one_line(tmp_path, capsys, monkeypatch):
+    pytest.importorskip("pymoo")
+    require = pytest.importorskip("distributed")
+    from parastiff.workspace import distributed as runner
+
+    monkeypatch.setattr(runner, "NO_WORKER_TIMEOUT", 1.0)
+    path = tmp_path / "spec.toml"
+    path.write_text(_toml(PARETO), encoding="utf-8")
+    with require.LocalCluster(n_workers=0, processes=False, dashboard_address=None) as cluster:
+        code = main(["design", str(path), "--scheduler", cluster.scheduler_address])
+    err = capsys.readouterr().err.strip()
+    assert code != 0 and len(err.splitlines()) == 1
+    assert "no Dask worker at" in err and "for 1 s" in err
+
+
 def test_a_scheduler_with_one_objective_is_refused_in_one_line(tmp_path, capsys):
     path = tmp_path / "spec.toml"
     path.write_text(_toml(PROBLEM), encoding="utf-8")

@@ -37,6 +37,7 @@ from ..importing import load_mechanism_from_string
 from ..model.build import render_template
 from ..model.xacro_trace import FAILED_RUN, TemplateReplay, trace_template
 from ..model.xml_extension import parse_xml
+from ..readonly import read_only
 from ..workspace.designs import ALIASES
 
 if TYPE_CHECKING:
@@ -79,8 +80,8 @@ class Candidate:
 
 def relaxed_record(record: BatchGeometry) -> BatchGeometry:
     """``record`` with every stroke and joint range lifted (fixed lengths kept fixed)."""
-    low = np.where(record.fixed_length, record.min_length, 0.0)
-    high = np.where(record.fixed_length, record.max_length, np.inf)
+    low = read_only(np.where(record.fixed_length, record.min_length, 0.0))  # a record is frozen, its arrays too
+    high = read_only(np.where(record.fixed_length, record.max_length, np.inf))  # (the kernels' tables are cached by record)
     return dataclasses.replace(record, min_length=low, max_length=high, joint_ranges=None)
 
 

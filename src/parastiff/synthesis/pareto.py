@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import OptionalDependencyError
+from ..errors import ClusterError, OptionalDependencyError
 from ..workspace.map_indices import MAP_INDICES
 from .candidates import CandidateCache
 from .evaluate import Memo, evaluate, index_values, worst
@@ -129,6 +129,24 @@ def in_order_chunks(points: list[dict[str, float]], tasks: int) -> list[list[dic
     return [points[a:b] for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
 
 
+def connect_with_workers(distributed: Any, scheduler: str) -> Any:
+    """A client of ``scheduler`` (``distributed``: :mod:`parastiff.workspace.distributed`) once a worker is there.
+
+    Raises:
+        ClusterError: the scheduler cannot be reached, or no worker joins it within ``NO_WORKER_TIMEOUT`` seconds.
+
+    """
+    client = distributed.connect(scheduler)
+    try:
+        client.wait_for_workers(1, timeout=distributed.NO_WORKER_TIMEOUT)
+    except TimeoutError:
+        client.close()
+        raise ClusterError(
+            f"no Dask worker at {str(scheduler)[:80]!r} for {distributed.NO_WORKER_TIMEOUT:g} s (a design's candidates need one)"
+        ) from None
+    return client
+
+
 def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] | None = None, scheduler: str | None = None) -> ParetoResult:
     """NSGA-II over the spec's variables (module docstring); each generation's candidates on Dask when ``scheduler`` is given.
 
@@ -139,7 +157,8 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] |
 
     Raises:
         OptionalDependencyError: pymoo (``pip install parastiff[pareto]``) or dask.distributed is not installed.
-        ClusterError: the scheduler cannot be reached.
+        ClusterError: the scheduler cannot be reached, or has no worker for
+            :data:`~parastiff.workspace.distributed.NO_WORKER_TIMEOUT` seconds.
 
     """
     try:
@@ -184,9 +203,9 @@ def pareto_front(spec: DesignSpec, progress: Callable[[int, int | None], None] |
     client = None
     shared_spec: Any = None
     if scheduler is not None:
-        from ..workspace.distributed import connect
+        from ..workspace import distributed
 
-        client = connect(scheduler)
+        client = connect_with_workers(distributed, scheduler)
         shared_spec = client.scatter(spec, broadcast=True)
     try:
         result = minimize(Designs(), NSGA2(pop_size=spec.population), ("n_gen", spec.generations), seed=spec.seed, verbose=False)
