@@ -371,15 +371,14 @@ def _rotation(roll, pitch, yaw, r):  # pragma: no cover - compiled
     r[2, 2] = cp * cr
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
-def _segment_distance(p0, p1, q0, q1):  # pragma: no cover - compiled
-    """The distance between segments p0 p1 and q0 q1 (as :func:`parastiff.workspace.map_indices.segment_distances`)."""
-    u = (p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2])
-    v = (q1[0] - q0[0], q1[1] - q0[1], q1[2] - q0[2])
-    w = (p0[0] - q0[0], p0[1] - q0[1], p0[2] - q0[2])
-    a = u[0] * u[0] + u[1] * u[1] + u[2] * u[2]
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _segment_distance(u, a, v, c, w):  # pragma: no cover - compiled
+    """The distance between segments p0 + s u and q0 + t v (s, t in [0, 1]) with a = u.u, c = v.v, w = p0 - q0.
+
+    As :func:`parastiff.workspace.map_indices.segment_distances`; a leg's span and its square,
+    and a pair's w, are computed once (a leg is in several pairs, its base in every pose).
+    """
     b = u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-    c = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
     d = u[0] * w[0] + u[1] * w[1] + u[2] * w[2]
     e = v[0] * w[0] + v[1] * w[1] + v[2] * w[2]
     denominator = a * c - b * b
@@ -414,6 +413,12 @@ def leg_rows(base_points, platform_points, home_pose, poses, pairs, lengths, ang
         for a in range(3):
             local0[i, a] = d0[i, 0] * r0[0, a] + d0[i, 1] * r0[1, a] + d0[i, 2] * r0[2, a]
     tips = np.empty((n, 3))
+    spans = np.empty((n, 3))  # A_i -> B_i at the pose
+    squares = np.empty(n)  # |A_i B_i|^2
+    offsets = np.empty((pairs.shape[0], 3))  # A_i - A_j of each pair
+    for k in range(pairs.shape[0]):
+        for a in range(3):
+            offsets[k, a] = base_points[pairs[k, 0], a] - base_points[pairs[k, 1], a]
     for p in range(start, stop):
         _rotation(poses[p, 3], poses[p, 4], poses[p, 5], r)
         for i in range(n):
@@ -422,7 +427,9 @@ def leg_rows(base_points, platform_points, home_pose, poses, pairs, lengths, ang
                     poses[p, a] + r[a, 0] * platform_points[i, 0] + r[a, 1] * platform_points[i, 1] + r[a, 2] * platform_points[i, 2]
                 )
             dx, dy, dz = tips[i, 0] - base_points[i, 0], tips[i, 1] - base_points[i, 1], tips[i, 2] - base_points[i, 2]
-            length = np.sqrt(dx * dx + dy * dy + dz * dz)
+            spans[i, 0], spans[i, 1], spans[i, 2] = dx, dy, dz
+            squares[i] = dx * dx + dy * dy + dz * dz
+            length = np.sqrt(squares[i])
             lengths[p, i] = length
             dx, dy, dz = dx / length, dy / length, dz / length
             cos_base = dx * d0[i, 0] + dy * d0[i, 1] + dz * d0[i, 2]
@@ -435,7 +442,7 @@ def leg_rows(base_points, platform_points, home_pose, poses, pairs, lengths, ang
         clearance[p] = np.inf
         for k in range(pairs.shape[0]):
             i, j = pairs[k, 0], pairs[k, 1]
-            gap = _segment_distance(base_points[i], tips[i], base_points[j], tips[j])
+            gap = _segment_distance(spans[i], squares[i], spans[j], squares[j], offsets[k])
             if gap < clearance[p]:
                 clearance[p] = gap
 
