@@ -31,3 +31,12 @@ def view(name: str) -> Callable[..., Any]:
     module, _, function = _REGISTERED[name].partition(":")
     found: Callable[..., Any] = getattr(importlib.import_module(module), function)
     return found
+
+
+def png_view(name: str, *args: Any) -> bytes | None:
+    """The PNG the view registered as ``name`` draws of ``args``, or None without matplotlib (a ``_repr_png_``'s answer)."""
+    try:
+        png: bytes = view(name)(*args)
+    except ImportError:
+        return None
+    return png

@@ -237,13 +237,9 @@ class LoadCurve:
 
     def _repr_png_(self) -> bytes | None:
         """The curve as its plot (``parastiff curve``'s PNG); None without matplotlib (the plain repr then)."""
-        from ..display.views import view
+        from ..display.views import png_view
 
-        try:
-            png: bytes = view("load_curve_png")(self, "load-deflection curve: linear against exact")
-        except ImportError:
-            return None
-        return png
+        return png_view("load_curve_png", self, "load-deflection curve: linear against exact")
 
 
 LENGTH_OVERSHOOT = 1e-3

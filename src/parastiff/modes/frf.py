@@ -71,13 +71,9 @@ class FrequencyResponse:
 
     def _repr_png_(self) -> bytes | None:
         """The Bode plots of the diagonal (``parastiff frf --out``'s PNG); None without matplotlib."""
-        from ..display.views import view
+        from ..display.views import png_view
 
-        try:
-            png: bytes = view("frf_png")(self, "compliance FRF about P")
-        except ImportError:
-            return None
-        return png
+        return png_view("frf_png", self, "compliance FRF about P")
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON of ``parastiff frf --json``: a stable interface."""

@@ -99,9 +99,9 @@ def _scratch():  # pragma: no cover - compiled
     """The work arrays of :func:`_reflected_mass`, made once per call of the kernel."""
     three, four = (3, 3), (MAX_JOINTS, 3)
     return (
-        np.empty(three), np.empty((MAX_JOINTS, 4)), np.empty(three), np.empty(3), np.empty(four), np.empty(four),
+        np.empty(three), np.empty((MAX_JOINTS, 4)), np.empty(3), np.empty(four), np.empty(four),
         np.empty((3, MAX_JOINTS)), np.empty((3, MAX_JOINTS)), np.empty((3, MAX_JOINTS)), np.empty((MAX_JOINTS, MAX_JOINTS)),
-        np.empty(three), np.empty(three), np.empty(3), np.empty(three), np.empty(three), np.empty((MAX_JOINTS, 4)), np.empty((4, 4)),
+        np.empty(three), np.empty(three), np.empty(3), np.empty(three), np.empty((MAX_JOINTS, 4)), np.empty((4, 4)),
     )  # fmt: skip
 
 
@@ -114,7 +114,7 @@ def _reflected_mass(chains, massive, leg, joints, virtual, trig, stretch, tip, a
     ``scratch``: :func:`_scratch`.
     """
     columns = joints + (1 if virtual else 0)
-    rot, m_basis, _, shift, w_cols, v_cols, j_omega, j_tip, j_v, m_z, body, tmp, centre, _, jj_inv, basis, h = scratch
+    rot, m_basis, shift, w_cols, v_cols, j_omega, j_tip, j_v, m_z, body, tmp, centre, jj_inv, basis, h = scratch
     for i in range(3):  # every column below is written before it is read: only the identity and M_z start set
         shift[i] = 0.0
         for j in range(3):
