@@ -20,6 +20,7 @@ import parastiff
 from parastiff.cli.main import main
 from parastiff.synthesis import design, read_spec
 from parastiff.synthesis.candidates import CandidateCache
+from parastiff.synthesis.evaluate import evaluate
 from parastiff.synthesis.optimize import STEP, Problem
 from parastiff.workspace.map_indices import MAP_INDICES, MapLoad
 
@@ -145,6 +146,32 @@ def test_the_limited_batchs_k_is_the_relaxed_records_where_every_pose_is_reachab
     assert shared.unreachable is None and "stiffness" in memo.shared
     own = Memo(shared={"stiffness": (np.asarray(relaxed.stiffness_matrix), np.asarray(relaxed.status))})
     np.testing.assert_array_equal(evaluate(candidate, spec, memo=own).margins, shared.margins)
+
+
+def test_f1_from_the_evaluations_batch_is_frequencies_many_bit_for_bit():
+    # f1 reads K and the statuses from the evaluation's batch with every limit on (its
+    # wrench plays no part in either) instead of analysing the poses again: the same
+    # numbers bit for bit, and the same NaN where a pose is beyond a stroke
+    from parastiff.synthesis.evaluate import Memo, index_values
+
+    spec = read_spec(
+        {
+            **PROBLEM,
+            "args": {**PROBLEM["args"], "max_length": 0.33},
+            "workspace": {"z": [-0.04, 0.04, 5], "yaw": [-0.1, 0.1, 3]},
+            "load": {"wrench": [30.0, -20.0, 400.0, 1.0, -2.0, 3.0]},
+            "constraint": [{"index": "f1", "min": 10.0}],
+        }
+    )
+    candidate = CandidateCache(spec).candidate({"height": 0.3, "platform_radius": 0.15})
+    poses = candidate.poses(spec.offsets)
+    memo = Memo()
+    evaluation = evaluate(candidate, spec, memo=memo)
+    assert "batch" in memo.shared and evaluation.unreachable is not None  # the highest poses are beyond the stroke
+    reference = candidate.mechanism.frequencies_many(poses, payload=spec.payload)
+    f1 = index_values(candidate, "f1", poses, spec, memo)[:, 0]
+    assert np.isnan(f1).any() and np.isfinite(f1).any()
+    np.testing.assert_array_equal(f1, reference.frequencies[:, 0])
 
 
 def test_forward_differences_agree_with_central_ones():

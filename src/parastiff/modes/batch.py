@@ -38,6 +38,7 @@ from ..batch.analyze import analyze_many
 from ..batch.kernels import numba_backend
 from ..batch.kernels.rotations import rpy_matrices
 from ..batch.kernels.status import OK, SINGULAR
+from ..batch.results import StiffnessBatchResult
 from ..conventions import TWO_FORCE_TYPES
 from ..errors import InvalidInputError, renamed_names
 from ..readonly import freeze, read_only
@@ -261,9 +262,26 @@ def frequencies_many(
         SingularConfigurationError: never; a pose whose M_x is not positive definite has status singular.
 
     """
-    inertia = mech.batch_inertia
+    _ = mech.batch_inertia  # legs the batch does not take are refused before any pose is analysed
     stiff = analyze_many(mech, poses, np.zeros(6), stiffness=True, solve=solve, backend=backend)
-    assert stiff.stiffness_matrix is not None
+    return frequencies_of_batch(mech, stiff, payload, backend=backend)
+
+
+def frequencies_of_batch(
+    mech: Mechanism, stiff: StiffnessBatchResult, payload: Payload | None = None, *, backend: str = "auto"
+) -> FrequencyBatchResult:
+    """:func:`frequencies_many` of the poses of ``stiff``, a batch of ``mech``'s own record with its K (``stiffness=True``).
+
+    For a caller that has the batch already (a design's evaluation): its statuses and K are
+    those :func:`frequencies_many` computes (neither depends on the batch's wrench).
+
+    Raises:
+        InvalidInputError: a batch without K, or legs that are not two-force legs.
+
+    """
+    inertia = mech.batch_inertia
+    if stiff.stiffness_matrix is None:
+        raise InvalidInputError("frequencies_of_batch needs the batch's stiffness matrices (analyze_many(..., stiffness=True))")
     status = np.array(stiff.status)
     good = np.flatnonzero(status == OK)
     n = len(status)

@@ -18,6 +18,7 @@ stroke, an angle's in radians.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -125,7 +126,7 @@ def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpe
 
 def worst(values: Array, kind: str) -> tuple[float, int]:
     """The worst value of N x m ``values`` for a ``kind`` ("max": the smallest is worst) and its pose; NaN counts as worst."""
-    per_pose = row_extremes(values, np.minimum if kind == "max" else np.maximum)
+    per_pose = values[:, 0] if values.shape[1] == 1 else row_extremes(values, np.minimum if kind == "max" else np.maximum)
     row = int(np.argmin(per_pose) if kind == "max" else np.argmax(per_pose))  # numpy's argmin and argmax stop at the first NaN
     return float(per_pose[row]), row
 
@@ -190,8 +191,11 @@ def _bound_margins(c: Constraint, values: Array, scale: float | None, bounds: li
         value, pose = worst(values, "max" if kind == "min" else "min")
         bounds.append(Bound(c.index, kind, bound, value, pose))
         size = max(abs(bound), scale or 0.0, 1e-300)
-        margin = ((values - bound) if kind == "min" else (bound - values)).ravel() / size
-        margins.append(margin if np.isfinite(margin).all() else np.nan_to_num(margin, nan=FAILED_MARGIN))
+        margin = (np.subtract(values, bound) if kind == "min" else np.subtract(bound, values)).ravel()
+        margin /= size
+        margins.append(
+            margin if math.isfinite(margin.sum()) else np.nan_to_num(margin, nan=FAILED_MARGIN)
+        )  # a sum is finite where every term is
 
 
 def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: Memo) -> None:
@@ -201,11 +205,14 @@ def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds
     moving = ~np.asarray(record.fixed_length)
     if not moving.any():
         return
-    lengths = index_values(candidate, "leg_length", poses, spec, memo)[:, moving]
-    low, high = np.asarray(record.min_length)[moving], np.asarray(record.max_length)[moving]
+    lengths = index_values(candidate, "leg_length", poses, spec, memo)
+    low, high = np.asarray(record.min_length), np.asarray(record.max_length)
+    if not moving.all():
+        lengths, low, high = lengths[:, moving], low[moving], high[moving]
     stroke = np.maximum(high - low, 1e-9)
     for kind, limit in (("min", low), ("max", high)):
-        margin = (lengths - limit) / stroke if kind == "min" else (limit - lengths) / stroke
+        margin = np.subtract(lengths, limit) if kind == "min" else np.subtract(limit, lengths)
+        margin /= stroke
         row, col = divmod(int(np.argmin(margin)), margin.shape[1])
         bounds.append(Bound("leg_length", kind, float(limit[col]), float(lengths[row, col]), int(row)))
         margins.append(margin.ravel())
@@ -221,10 +228,13 @@ def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: 
     limited = np.isfinite(cones)
     if not limited.any():
         return
-    angles = index_values(candidate, "joint_angle", poses, spec, memo)[:, limited]
-    margin = np.radians(cones[limited] - angles)
+    angles = index_values(candidate, "joint_angle", poses, spec, memo)
+    if not limited.all():
+        angles, cones = angles[:, limited], cones[limited]
+    margin = np.subtract(cones, angles)
+    np.radians(margin, out=margin)
     row, col = divmod(int(np.argmin(margin)), margin.shape[1])
-    bounds.append(Bound("joint_angle", "max", float(cones[limited][col]), float(angles[row, col]), int(row)))
+    bounds.append(Bound("joint_angle", "max", float(cones[col]), float(angles[row, col]), int(row)))
     margins.append(margin.ravel())
 
 
@@ -232,11 +242,13 @@ def _unreachable(candidate: Candidate, poses: Array, spec: DesignSpec, memo: Mem
     """Why a pose is unreachable or singular with every limit on, or None.
 
     Where every pose is reachable, K of this batch is the relaxed record's (the limits decide
-    the status, not K: tests), so the indices read it from ``memo`` instead of a second batch.
+    the status, not K: tests), so the indices read it from ``memo`` instead of a second batch;
+    ``f1`` reads the batch itself (:class:`~parastiff.workspace.map_indices.MapLoad`).
     """
     mech = candidate.mechanism
     assert mech is not None
     limited = analyze_many(mech.batch_geometry, poses, spec.wrench, stiffness=True)
+    memo.shared.setdefault("batch", limited)
     status = np.asarray(limited.status)
     bad = np.flatnonzero(status != OK)
     if bad.size == 0:

@@ -74,7 +74,10 @@ class MapLoad:
     geometry: BatchGeometry | None = None
     shared: dict[str, object] | None = None
     """Results several indices of one evaluation read (K of every pose, the legs' lines), kept
-    here between them when given (a design evaluates a dozen indices on the same poses)."""
+    here between them when given (a design evaluates a dozen indices on the same poses);
+    under ``"batch"`` a caller may leave :func:`~parastiff.batch.analyze_many` of the
+    mechanism's own record at these poses with K, which ``f1`` then reads instead of
+    analysing them again."""
     band: tuple[float, float, int] = (1.0, 1000.0, 100)
     """``frf_peak``'s band: from F0 to F1 [Hz], N frequencies (logarithmic); N = 1 at F0 alone."""
     damping: float | None = None
@@ -353,9 +356,14 @@ def _first_frequency(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arra
     """
     from ..batch.kernels.status import UNREACHABLE
     from ..errors import ParastiffError
+    from ..modes.batch import frequencies_of_batch
 
+    batch = None if load.shared is None else load.shared.get("batch")
     try:
-        res = mech.frequencies_many(poses, payload=load.payload)
+        if batch is None:
+            res = mech.frequencies_many(poses, payload=load.payload)
+        else:
+            res = frequencies_of_batch(mech, batch, payload=load.payload)  # type: ignore[arg-type]
     except InvalidInputError:
         values, status = np.full(poses.shape[0], np.nan), np.zeros(poses.shape[0], dtype=np.int8)
         for i, pose in enumerate(poses):
