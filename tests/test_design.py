@@ -494,3 +494,16 @@ def test_the_worst_value_is_the_first_nan_where_there_is_one():
     clean = values[[0, 1, 3]]
     assert worst(clean, "max") == (0.5, 2) and worst(clean, "min") == (9.0, 2)
     assert worst(clean[:, :1], "max") == (0.5, 2) and worst(clean[:, 1:], "min") == (9.0, 2)
+    rng = np.random.default_rng(7)  # ties and NaN: the first pose whose own extreme is the worst, as the definition reads
+    for _ in range(200):
+        values = rng.integers(0, 6, size=(int(rng.integers(1, 9)), int(rng.integers(1, 5)))).astype(float)
+        values[rng.random(values.shape) < 0.05] = np.nan
+        for kind, own in (("max", np.min), ("min", np.max)):
+            per_pose = own(values, axis=1)  # NaN where a row holds one
+            row = (
+                int(np.flatnonzero(np.isnan(per_pose))[0])
+                if np.isnan(per_pose).any()
+                else int(np.flatnonzero(per_pose == own(per_pose))[0])
+            )
+            value, at = worst(values, kind)
+            assert at == row and (value == per_pose[row] or (np.isnan(value) and np.isnan(per_pose[row])))

@@ -125,23 +125,15 @@ def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpe
 
 
 def worst(values: Array, kind: str) -> tuple[float, int]:
-    """The worst value of N x m ``values`` for a ``kind`` ("max": the smallest is worst) and its pose; NaN counts as worst."""
-    per_pose = values[:, 0] if values.shape[1] == 1 else row_extremes(values, np.minimum if kind == "max" else np.maximum)
-    row = int(np.argmin(per_pose) if kind == "max" else np.argmax(per_pose))  # numpy's argmin and argmax stop at the first NaN
-    return float(per_pose[row]), row
+    """The worst value of N x m ``values`` for a ``kind`` ("max": the smallest is worst) and its pose; NaN counts as worst.
 
-
-def row_extremes(values: Array, extreme: np.ufunc) -> Array:
-    """Each row's smallest (``np.minimum``) or largest (``np.maximum``) value of N x m ``values``, NaN where the row holds one.
-
-    A running extreme over the columns: the values of ``values.min(axis=1)`` (the extreme is
-    exact), several times faster for the few columns of an index (a reduction along a short
-    last axis is numpy's slow case).
+    One pass over the values in row order: numpy's argmin and argmax return the first
+    occurrence of the extreme and stop at the first NaN, so the row is the first pose that
+    holds the worst value (or a NaN), as the pose-by-pose extremes would give.
     """
-    out = np.array(values[:, 0])
-    for j in range(1, values.shape[1]):
-        extreme(out, values[:, j], out=out)
-    return out
+    flat = values.ravel()
+    at = int(np.argmin(flat) if kind == "max" else np.argmax(flat))
+    return float(flat[at]), at // values.shape[1]
 
 
 def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.0, memo: Memo | None = None) -> Evaluation:
