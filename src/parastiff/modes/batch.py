@@ -91,6 +91,7 @@ class BatchInertia:
         solver: subproblem 2 of the legs' base joints (the closed form's).
         home_lengths: |A_i B_i| at q = 0 [m].
         base_points, local_points: A_i in the base frame and B_i in the platform frame (n x 3) [m].
+        home_directions: the unit A_i -> B_i at home (n x 3).
 
     """
 
@@ -102,15 +103,18 @@ class BatchInertia:
     home_lengths: Array
     base_points: Array
     local_points: Array
+    home_directions: Array
 
     @cached_property
     def kernel_tables(self) -> tuple[Any, ...] | None:
         """The legs as :func:`parastiff.batch.kernels.compiled_modes.frequencies` takes them, or None for a leg it does not.
 
         (base points, platform points, home lengths, the solver's projections, polynomial,
-        gamma factor and home branch, the chain table, joint counts, virtual-stretch flags).
+        gamma factor and home branch, the chain table, joint counts, virtual-stretch flags, and
+        the closed form of the legs that have one: :mod:`.axisymmetric_legs`).
         """
         from ..batch.kernels.compiled_modes import JOINT_COLUMNS, MAX_JOINTS
+        from .axisymmetric_legs import closed_form_table
 
         n = len(self.legs)
         chains = np.zeros((n, MAX_JOINTS, JOINT_COLUMNS))
@@ -138,6 +142,7 @@ class BatchInertia:
                 self.base_points, self.local_points, self.home_lengths, solver.projections, solver.polynomial,
                 solver.gamma_factor, solver.home_branch, chains, counts,
                 np.array([leg.virtual_stretch for leg in self.legs], dtype=np.bool_),
+                closed_form_table(self.legs, self.base_points, self.home_directions, self.home_lengths),
             )
         )  # fmt: skip
 
@@ -179,7 +184,17 @@ class BatchInertia:
             home_lengths=np.array(start.home_lengths),
             base_points=np.array(start.base_points, dtype=np.float64),
             local_points=np.array(start.local_points, dtype=np.float64),
+            home_directions=_home_directions(mech),
         )
+
+
+def _home_directions(mech: Mechanism) -> Array:
+    """The unit A_i -> B_i at the record's home pose (n x 3)."""
+    record = mech.batch_geometry
+    home = np.asarray(record.home_pose, dtype=np.float64)
+    tips = home[:3] + np.asarray(record.platform_points) @ rpy_matrices(np.ascontiguousarray(home[None, 3:]))[0].T
+    legs = tips - np.asarray(record.base_points)
+    return legs / np.linalg.norm(legs, axis=1)[:, None]
 
 
 def _leg_chain(model: pin.Model, data: pin.Data, joints: tuple[int, ...], start: Any, row: int, virtual: bool) -> LegChain:
@@ -291,16 +306,11 @@ def frequencies_of_batch(
         from ..batch.kernels.compiled_modes import frequencies as compiled
 
         every = good.size == n  # the common case: no copies of the poses and of K
-        completed = np.ascontiguousarray(stiff.poses if every else np.asarray(stiff.poses)[good])
-        mass, first, second = _platform_moments(inertia, payload)
-        inputs = (
-            completed,
-            np.ascontiguousarray(stiff.stiffness_matrix if every else np.asarray(stiff.stiffness_matrix)[good]),
-            *inertia.kernel_tables,
-            mass,
-            np.ascontiguousarray(first, dtype=np.float64),
-            np.ascontiguousarray(second, dtype=np.float64),
-            float(mech.characteristic_length),
+        inputs = compiled_inputs(
+            mech,
+            stiff.poses if every else np.asarray(stiff.poses)[good],
+            stiff.stiffness_matrix if every else np.asarray(stiff.stiffness_matrix)[good],
+            payload,
         )
         omega_squared, m_x, singular = compiled(inputs, good.size)
         if every:
@@ -326,6 +336,31 @@ def frequencies_of_batch(
         owned.setflags(write=False)
     return FrequencyBatchResult(
         read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses), read_only(stiff.stiffness_matrix)
+    )
+
+
+def compiled_inputs(
+    mech: Mechanism, poses: ArrayLike, stiffness: ArrayLike, payload: Payload | None = None, *, closed_forms: bool = True
+) -> tuple[Any, ...]:
+    """What :func:`parastiff.batch.kernels.compiled_modes.frequencies` takes for reachable, completed ``poses`` (N x 6) and their K.
+
+    ``closed_forms``: the legs that have one take their reflected mass from
+    :mod:`.axisymmetric_legs` (False: every leg by its chain, the general path, as a check).
+    """
+    inertia = mech.batch_inertia
+    tables = inertia.kernel_tables
+    assert tables is not None
+    if not closed_forms:
+        tables = (*tables[:-1], np.zeros_like(tables[-1]))
+    mass, first, second = _platform_moments(inertia, payload)
+    return (
+        np.ascontiguousarray(poses, dtype=np.float64),
+        np.ascontiguousarray(stiffness, dtype=np.float64),
+        *tables,
+        mass,
+        np.ascontiguousarray(first, dtype=np.float64),
+        np.ascontiguousarray(second, dtype=np.float64),
+        float(mech.characteristic_length),
     )
 
 

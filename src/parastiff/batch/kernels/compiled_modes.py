@@ -257,7 +257,7 @@ def _reflected_mass(chains, massive, leg, joints, virtual, trig, stretch, tip, a
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def frequency_rows(
     poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch,
-    chains, joint_counts, virtual, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, start, stop,
+    chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, start, stop,
 ):  # pragma: no cover - compiled  # fmt: skip
     """Rows ``start:stop``: M_x into ``masses``, omega^2 (ascending) into ``omega_squared``, True into ``singular`` where M_x is."""
     n_limb = base_points.shape[0]
@@ -307,9 +307,17 @@ def frequency_rows(
             size = np.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2])
             for i in range(3):
                 axis[i] /= size
-            _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
             stretch = size - home_lengths[leg]
-            _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
+            if closed[leg, 0] > 0.5:  # M_B = m_s u u^T + m_t (I - u u^T), m_t L^2 = c0 + c1 s + c2 s^2 (modes/axisymmetric_legs.py)
+                transverse = (closed[leg, 2] + stretch * (closed[leg, 3] + stretch * closed[leg, 4])) / (size * size)
+                axial = closed[leg, 1] - transverse
+                for i in range(3):
+                    for j in range(3):
+                        m_b[i, j] = axial * axis[i] * axis[j]
+                    m_b[i, i] += transverse
+            else:
+                _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
+                _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
             bx, by, bz = tip[0] - poses[p, 0], tip[1] - poses[p, 1], tip[2] - poses[p, 2]
             skew = ((0.0, -bz, by), (bz, 0.0, -bx), (-by, bx, 0.0))
             for i in range(3):
@@ -391,23 +399,23 @@ def frequency_rows(
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def frequencies_serial(
-    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular,
+    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular,
 ):  # pragma: no cover - compiled  # fmt: skip
     """:func:`frequency_rows` of every pose on the calling thread."""
     frequency_rows(
-        poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, 0, poses.shape[0],
+        poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, 0, poses.shape[0],
     )  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy")
 def frequencies_parallel(
-    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular,
+    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular,
 ):  # pragma: no cover - compiled  # fmt: skip
     """:func:`frequency_rows`, blocks of :data:`BLOCK` poses spread over numba's threads."""
     n = poses.shape[0]
     for b in numba.prange((n + BLOCK - 1) // BLOCK):
         frequency_rows(
-            poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, b * BLOCK, min(n, (b + 1) * BLOCK),
+            poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, b * BLOCK, min(n, (b + 1) * BLOCK),
         )  # fmt: skip
 
 
@@ -417,7 +425,8 @@ def frequencies(inputs: tuple[np.ndarray | float, ...], n_pose: int) -> tuple[np
     ``inputs``: poses, K, base points, the legs' points in the platform frame, home lengths,
     the two-axis solver's projections, polynomial, gamma factor and home branch, the chain
     table (n x :data:`MAX_JOINTS` x :data:`JOINT_COLUMNS`), joint counts, virtual-stretch
-    flags, platform mass, first moment (3) and second moment about P (3 x 3, platform
+    flags, the legs' closed forms (n x 5, :mod:`parastiff.modes.axisymmetric_legs`; a row
+    of zeros takes the leg by its chain), platform mass, first moment (3) and second moment about P (3 x 3, platform
     frame), characteristic length (:func:`parastiff.modes.batch.frequencies_many` builds them).
     """
     omega_squared = np.full((n_pose, 6), np.nan)
