@@ -106,6 +106,14 @@ class BatchInertia:
     home_directions: Array
 
     @cached_property
+    def platform_moments(self) -> tuple[float, Array, Array]:
+        """The platform body's mass [kg], first moment m c [kg m] and second moment about P [kg m^2], platform frame (read-only)."""
+        first = self.platform_mass * self.platform_centre
+        skew = _skew(self.platform_centre[None])[0]
+        second = np.array(self.platform_inertia) + self.platform_mass * skew.T @ skew
+        return float(self.platform_mass), read_only(first), read_only(second)
+
+    @cached_property
     def kernel_tables(self) -> tuple[Any, ...] | None:
         """The legs as :func:`parastiff.batch.kernels.compiled_modes.frequencies` takes them, or None for a leg it does not.
 
@@ -300,8 +308,6 @@ def frequencies_of_batch(
     status = np.array(stiff.status)
     good = np.flatnonzero(status == OK)
     n = len(status)
-    frequencies = np.full((n, 6), np.nan)
-    masses = np.full((n, 6, 6), np.nan)
     if good.size and backend != "numpy" and numba_backend.available() and inertia.kernel_tables is not None:
         from ..batch.kernels.compiled_modes import frequencies as compiled
 
@@ -316,10 +322,18 @@ def frequencies_of_batch(
         if every:
             masses = m_x
         else:
+            masses = np.full((n, 6, 6), np.nan)
             masses[good] = m_x
-        status[good[singular]] = SINGULAR
-        frequencies[good[~singular]] = frequencies_hz(omega_squared[~singular])
-    elif good.size:
+        if every and not singular.any():  # omega^2 is NaN exactly where a pose is singular
+            frequencies = frequencies_hz(omega_squared)
+        else:
+            status[good[singular]] = SINGULAR
+            frequencies = np.full((n, 6), np.nan)
+            frequencies[good[~singular]] = frequencies_hz(omega_squared[~singular])
+        return _frequency_result(stiff, status, frequencies, masses)
+    frequencies = np.full((n, 6), np.nan)
+    masses = np.full((n, 6, 6), np.nan)
+    if good.size:
         m_x = batch_mass_matrices(mech, inertia, np.asarray(stiff.poses)[good], payload)
         masses[good] = m_x
         scale = np.concatenate([np.ones(3), np.full(3, 1.0 / mech.characteristic_length)])
@@ -332,6 +346,10 @@ def frequencies_of_batch(
                 np.asarray(stiff.stiffness_matrix)[keep], masses[keep], canonical=False
             )  # frequencies only
             frequencies[keep] = frequencies_hz(omega_squared)
+    return _frequency_result(stiff, status, frequencies, masses)
+
+
+def _frequency_result(stiff: StiffnessBatchResult, status: NDArray[np.int8], frequencies: Array, masses: Array) -> FrequencyBatchResult:
     for owned in (frequencies, masses):  # made here: frozen as they are, not copied
         owned.setflags(write=False)
     return FrequencyBatchResult(
@@ -358,8 +376,8 @@ def compiled_inputs(
         np.ascontiguousarray(stiffness, dtype=np.float64),
         *tables,
         mass,
-        np.ascontiguousarray(first, dtype=np.float64),
-        np.ascontiguousarray(second, dtype=np.float64),
+        np.array(first, dtype=np.float64),  # writable copies: numba compiles read-only arrays as another type
+        np.array(second, dtype=np.float64),
         float(mech.characteristic_length),
     )
 
@@ -397,8 +415,7 @@ def _tile(solver: TwoAxisSolver, times: int) -> TwoAxisSolver:
 
 def _platform_moments(inertia: BatchInertia, payload: Payload | None) -> tuple[float, Array, Array]:
     """The platform's (and payload's) mass [kg], first moment m c [kg m] and second moment about P [kg m^2], platform frame."""
-    mass, first, second = inertia.platform_mass, inertia.platform_mass * inertia.platform_centre, np.array(inertia.platform_inertia)
-    second = second + inertia.platform_mass * _skew(inertia.platform_centre[None])[0].T @ _skew(inertia.platform_centre[None])[0]
+    mass, first, second = inertia.platform_moments
     if payload is not None:
         c = np.asarray(payload.centre_of_mass)
         sc = _skew(c[None])[0]
