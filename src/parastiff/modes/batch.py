@@ -303,7 +303,8 @@ def frequencies_of_batch(
 
     """
     inertia = mech.batch_inertia
-    if stiff.stiffness_matrix is None:
+    stiffness = stiff.stiffness_matrix
+    if stiffness is None:
         raise InvalidInputError("frequencies_of_batch needs the batch's stiffness matrices (analyze_many(..., stiffness=True))")
     status = np.array(stiff.status)
     good = np.flatnonzero(status == OK)
@@ -315,7 +316,7 @@ def frequencies_of_batch(
         inputs = compiled_inputs(
             mech,
             stiff.poses if every else np.asarray(stiff.poses)[good],
-            stiff.stiffness_matrix if every else np.asarray(stiff.stiffness_matrix)[good],
+            stiffness if every else np.asarray(stiffness)[good],
             payload,
         )
         omega_squared, m_x, singular = compiled(inputs, good.size)
@@ -330,7 +331,7 @@ def frequencies_of_batch(
             status[good[singular]] = SINGULAR
             frequencies = np.full((n, 6), np.nan)
             frequencies[good[~singular]] = frequencies_hz(omega_squared[~singular])
-        return _frequency_result(stiff, status, frequencies, masses)
+        return _frequency_result(stiff.poses, stiffness, status, frequencies, masses)
     frequencies = np.full((n, 6), np.nan)
     masses = np.full((n, 6, 6), np.nan)
     if good.size:
@@ -342,19 +343,15 @@ def frequencies_of_batch(
         status[good[~regular]] = SINGULAR
         keep = good[regular]
         if keep.size:
-            omega_squared, _ = generalized_modes(
-                np.asarray(stiff.stiffness_matrix)[keep], masses[keep], canonical=False
-            )  # frequencies only
+            omega_squared, _ = generalized_modes(np.asarray(stiffness)[keep], masses[keep], canonical=False)  # frequencies only
             frequencies[keep] = frequencies_hz(omega_squared)
-    return _frequency_result(stiff, status, frequencies, masses)
+    return _frequency_result(stiff.poses, stiffness, status, frequencies, masses)
 
 
-def _frequency_result(stiff: StiffnessBatchResult, status: NDArray[np.int8], frequencies: Array, masses: Array) -> FrequencyBatchResult:
+def _frequency_result(poses: Array, stiffness: Array, status: NDArray[np.int8], frequencies: Array, masses: Array) -> FrequencyBatchResult:
     for owned in (frequencies, masses):  # made here: frozen as they are, not copied
         owned.setflags(write=False)
-    return FrequencyBatchResult(
-        read_only(stiff.poses), freeze(status), read_only(frequencies), read_only(masses), read_only(stiff.stiffness_matrix)
-    )
+    return FrequencyBatchResult(read_only(poses), freeze(status), read_only(frequencies), read_only(masses), read_only(stiffness))
 
 
 def compiled_inputs(
