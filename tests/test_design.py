@@ -148,10 +148,11 @@ def test_the_limited_batchs_k_is_the_relaxed_records_where_every_pose_is_reachab
     np.testing.assert_array_equal(evaluate(candidate, spec, memo=own).margins, shared.margins)
 
 
-def test_f1_from_the_evaluations_batch_is_frequencies_many_bit_for_bit():
+def test_f1_from_the_evaluations_batch_is_frequencies_manys_first():
     # f1 reads K and the statuses from the evaluation's batch with every limit on (its
-    # wrench plays no part in either) instead of analysing the poses again: the same
-    # numbers bit for bit, and the same NaN where a pose is beyond a stroke
+    # wrench plays no part in either) instead of analysing the poses again, and takes the
+    # smallest omega^2 alone by Laguerre's iteration: frequencies_many's first column to
+    # rounding (1e-15 measured, 1e-12 asserted), and the same NaN where a pose is beyond a stroke
     from parastiff.synthesis.evaluate import Memo, index_values
 
     spec = read_spec(
@@ -171,7 +172,8 @@ def test_f1_from_the_evaluations_batch_is_frequencies_many_bit_for_bit():
     reference = candidate.mechanism.frequencies_many(poses, payload=spec.payload)
     f1 = index_values(candidate, "f1", poses, spec, memo)[:, 0]
     assert np.isnan(f1).any() and np.isfinite(f1).any()
-    np.testing.assert_array_equal(f1, reference.frequencies[:, 0])
+    np.testing.assert_array_equal(np.isnan(f1), np.isnan(reference.frequencies[:, 0]))
+    np.testing.assert_allclose(f1, reference.frequencies[:, 0], rtol=1e-12)
 
 
 def test_forward_differences_agree_with_central_ones():

@@ -23,6 +23,8 @@ from parastiff.batch.kernels.compiled_indices import (  # noqa: E402
     stiffness_table,
     symmetric_eigenvalues,
     tridiagonal_eigenvalues,
+    tridiagonal_extremes,
+    tridiagonalize,
 )
 
 MODELS = ["paper_6sps", "hexapod_6ups", "stewart_3_3", "stewart_6_3", "machining_hexapod", "spherical_3ups_3us", "mixed_5ups_1us"]
@@ -82,6 +84,40 @@ def test_the_symmetric_eigensolvers_against_lapack_over_random_spectra():
             jacobi = np.empty(3)
             symmetric_eigenvalues(a.copy(), jacobi)
             assert np.abs(jacobi - reference).max() <= 1e-14 * scale
+
+
+def test_the_extreme_eigenvalues_by_laguerre_against_lapack_with_clusters_and_signs():
+    # Laguerre's iteration from Gershgorin's bounds (the condition of S K S, and f1 alone): both
+    # extremes within a few eps of the norm, as QL's (backward stable recurrence: 2e-15
+    # measured, asserted 1e-14), over spread spectra, equal pairs and triples (linear convergence
+    # there, still within the step bound for these) and indefinite matrices; it never reports a
+    # converged value it did not reach
+    rng = np.random.default_rng(12)
+    d, e = np.empty(6), np.empty(6)
+    steps_needed = []
+    for trial in range(600):
+        q, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+        spectrum = 10 ** rng.uniform(0, 4, 6) * (rng.choice([-1.0, 1.0], 6) if trial % 5 == 0 else 1.0)
+        if trial % 3 == 1:
+            spectrum[1] = spectrum[0]  # a pair
+        if trial % 7 == 2:
+            spectrum[3:] = spectrum[3]  # a triple
+        a = (q * spectrum) @ q.T
+        a = 0.5 * (a + a.T)
+        reference = np.linalg.eigvalsh(a)
+        tridiagonalize(a.copy(), d, e)
+        converged, smallest, largest = tridiagonal_extremes(d, e)
+        steps_needed.append(converged)
+        if converged:
+            scale = np.abs(reference).max()
+            assert abs(smallest - reference[0]) <= 1e-14 * scale and abs(largest - reference[-1]) <= 1e-14 * scale
+    assert np.mean(steps_needed) > 0.99  # the rare cluster beyond the bound goes to QL
+
+
+def test_the_extremes_refuse_entries_beyond_their_range():
+    d, e = np.array([1e45, 2e45, 3e45]), np.array([1e88, 1e88, 0.0])
+    converged, _, _ = tridiagonal_extremes(d, e)
+    assert not converged  # p holds sixth powers: beyond ~1e40 the caller takes QL
 
 
 def test_the_directional_stiffness_by_cholesky_and_by_gauss_jordan_where_k_is_not_positive_definite():

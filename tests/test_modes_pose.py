@@ -188,21 +188,41 @@ def test_the_batched_frequencies_are_the_single_pose_ones(name: str, backend: st
     assert np.isnan(batch.first[batch.status != 0]).all()
 
 
+def _wide_workspace(name: str, seed: int) -> tuple[parastiff.Mechanism, np.ndarray, Payload]:
+    """The model, 700 poses about home (the compiled kernel's parallel blocks) and a payload."""
+    mech = parastiff.load(name)
+    rng = np.random.default_rng(seed)
+    poses = mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (700, 6)) * np.array([0.03, 0.03, 0.03, 0.08, 0.08, 0.08])
+    return mech, poses, Payload(4.0, np.array([0.0, 0.01, 0.04]))
+
+
 @pytest.mark.parametrize("name", BATCH_MODELS)
 def test_the_compiled_frequencies_are_the_numpy_ones_over_a_workspace(name: str) -> None:
     # 700 poses: the compiled kernel's parallel blocks; the same model by two codes (numpy's SVD
     # and eigh against scalar closed forms, Householder and QL): measured 1e-13, asserted 1e-10
     pytest.importorskip("numba")
-    mech = parastiff.load(name)
-    rng = np.random.default_rng(8)
-    poses = mech.home_pose.as_vector() + rng.uniform(-1.0, 1.0, (700, 6)) * np.array([0.03, 0.03, 0.03, 0.08, 0.08, 0.08])
-    payload = Payload(4.0, np.array([0.0, 0.01, 0.04]))
+    mech, poses, payload = _wide_workspace(name, 8)
     compiled = mech.frequencies_many(poses, payload=payload, backend="numba")
     reference = mech.frequencies_many(poses, payload=payload, backend="numpy")
     np.testing.assert_array_equal(compiled.status, reference.status)
     np.testing.assert_allclose(compiled.frequencies, reference.frequencies, rtol=1e-10)
     scale = np.nanmax(np.abs(reference.mass_matrices))
     np.testing.assert_allclose(compiled.mass_matrices, reference.mass_matrices, rtol=0, atol=1e-12 * scale)
+
+
+@pytest.mark.parametrize("name", BATCH_MODELS)
+def test_f1_alone_is_the_first_of_the_six(name: str) -> None:
+    # the smallest omega^2 alone by Laguerre's iteration against all six by QL, on the same M_x
+    # and K: 1e-15 measured, asserted 1e-12; the statuses equal (700 poses: the parallel blocks)
+    pytest.importorskip("numba")
+    from parastiff.modes.batch import first_frequencies_of_batch
+
+    mech, poses, payload = _wide_workspace(name, 9)
+    batch = mech.analyze_many(poses, np.zeros(6), stiffness=True)
+    first, status = first_frequencies_of_batch(mech, batch, payload)
+    every = mech.frequencies_many(poses, payload=payload)
+    np.testing.assert_array_equal(status, every.status)
+    np.testing.assert_allclose(first, every.first, rtol=1e-12)
 
 
 def test_a_massless_platform_is_singular_in_both_batches() -> None:

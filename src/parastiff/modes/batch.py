@@ -302,6 +302,25 @@ def frequencies_of_batch(
         InvalidInputError: a batch without K, or legs that are not two-force legs.
 
     """
+    return _of_batch(mech, stiff, payload, backend, lowest_only=False)
+
+
+def first_frequencies_of_batch(
+    mech: Mechanism, stiff: StiffnessBatchResult, payload: Payload | None = None, *, backend: str = "auto"
+) -> tuple[Array, NDArray[np.int8]]:
+    """f1 [Hz] (N; NaN where the status is not ok) and the N statuses of :func:`frequencies_of_batch`, f1 alone.
+
+    Compiled, the smallest omega^2 comes by Laguerre's iteration instead of all six by QL
+    (:func:`parastiff.batch.kernels.compiled_indices.tridiagonal_extremes`; the two agree to
+    rounding: tests); the numpy path is :func:`frequencies_of_batch`'s.
+    """
+    result = _of_batch(mech, stiff, payload, backend, lowest_only=True)
+    return np.asarray(result.frequencies[:, 0]), np.asarray(result.status)
+
+
+def _of_batch(
+    mech: Mechanism, stiff: StiffnessBatchResult, payload: Payload | None, backend: str, lowest_only: bool
+) -> FrequencyBatchResult:
     inertia = mech.batch_inertia
     stiffness = stiff.stiffness_matrix
     if stiffness is None:
@@ -319,7 +338,7 @@ def frequencies_of_batch(
             stiffness if every else np.asarray(stiffness)[good],
             payload,
         )
-        omega_squared, m_x, singular = compiled(inputs, good.size)
+        omega_squared, m_x, singular = compiled(inputs, good.size, lowest_only)
         if every:
             masses = m_x
         else:

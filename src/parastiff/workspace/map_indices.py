@@ -349,21 +349,22 @@ def _stiffness_change(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arr
 
 
 def _first_frequency(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-    """f1 of every pose [Hz] by :meth:`~parastiff.Mechanism.frequencies_many`.
+    """f1 of every pose [Hz] by the batched frequencies, f1 alone (:func:`~parastiff.modes.batch.first_frequencies_of_batch`).
 
-    For legs it does not take (flexure joints, general legs) pose by pose with
+    From the batch a caller left in ``load.shared`` (a design's), else its own. For legs it does not take (flexure joints, general legs) pose by pose with
     :meth:`~parastiff.Configuration.modes` (~20 ms a pose), NaN where a pose is refused.
     """
+    from ..batch import analyze_many
     from ..batch.kernels.status import UNREACHABLE
     from ..errors import ParastiffError
-    from ..modes.batch import frequencies_of_batch
+    from ..modes.batch import first_frequencies_of_batch
 
     batch = None if load.shared is None else load.shared.get("batch")
     try:
         if batch is None:
-            res = mech.frequencies_many(poses, payload=load.payload)
-        else:
-            res = frequencies_of_batch(mech, batch, payload=load.payload)  # type: ignore[arg-type]
+            _ = mech.batch_inertia  # legs the batch does not take are refused before any pose is analysed
+            batch = analyze_many(mech, poses, np.zeros(6), stiffness=True)
+        return first_frequencies_of_batch(mech, batch, payload=load.payload)  # type: ignore[arg-type]
     except InvalidInputError:
         values, status = np.full(poses.shape[0], np.nan), np.zeros(poses.shape[0], dtype=np.int8)
         for i, pose in enumerate(poses):
@@ -372,7 +373,6 @@ def _first_frequency(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arra
             except ParastiffError:
                 status[i] = UNREACHABLE
         return values, status
-    return np.asarray(res.frequencies[:, 0]), np.asarray(res.status)
 
 
 def _frf_peak(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:

@@ -3,7 +3,7 @@
 - :func:`stiffness_table`: from K of every pose (N x 6 x 6 [SI]) the columns of
   :data:`STIFFNESS_COLUMNS`: the eigenvalues of K_tt and K_rr (ascending, cyclic Jacobi
   to convergence: each to its own relative precision), their ratios, the condition number
-  of S K S (S scaling rotations by the characteristic length; Householder and QL) and the directional stiffness 1 / (K^-1)_jj (Cholesky,
+  of S K S (S scaling rotations by the characteristic length; Householder, then its extreme eigenvalues by Laguerre's iteration, QL where K is not positive definite) and the directional stiffness 1 / (K^-1)_jj (Cholesky,
   Gauss-Jordan with partial pivoting where K is not positive definite); a row of NaN where K holds a NaN or is singular.
 - :func:`leg_table`: from the legs' joint centres and N poses, every leg's length |A_i B_i|
   [m], every joint's deflection from its neutral axis [rad] (the leg's direction at home in
@@ -135,14 +135,20 @@ def _eigenvalues2(a, b, c):  # pragma: no cover - compiled
 def tridiagonal_eigenvalues(a, d, e):  # pragma: no cover - compiled
     """The eigenvalues of the symmetric n x n ``a`` (overwritten) into ``d``, ascending; ``e`` an n workspace.
 
-    Householder reduction to tridiagonal form (Numerical Recipes' tred2), then the root-free
-    implicit QL iteration of Pal, Walker and Kahan on the squared off-diagonal (eigenvalues
-    only, as LAPACK's dsterf: no square root in the inner loop), an off-diagonal entry
-    deflated once its square is below eps^2 |d_m d_m+1|, a last 2 x 2 block in closed form.
-    Absolute error ~ eps |a|: for a condition number, not for a small eigenvalue wanted to
-    full relative precision. Returns False if an eigenvalue took more than
-    :data:`JACOBI_SWEEPS` iterations. The squares keep the range for |a| between ~1e-150
-    and ~1e150 (the SI entries of a stiffness or a scaled mass matrix).
+    :func:`tridiagonalize`, then :func:`squared_ql`. Absolute error ~ eps |a|: for a condition
+    number, not for a small eigenvalue wanted to full relative precision. Returns False if an
+    eigenvalue took more than :data:`JACOBI_SWEEPS` iterations. The squares keep the range for
+    |a| between ~1e-150 and ~1e150 (the SI entries of a stiffness or a scaled mass matrix).
+    """
+    tridiagonalize(a, d, e)
+    return squared_ql(d, e)
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def tridiagonalize(a, d, e):  # pragma: no cover - compiled
+    """The symmetric n x n ``a`` (overwritten) to tridiagonal form: its diagonal into ``d``, its squared off-diagonal into ``e`` (e[n-1] = 0).
+
+    Householder reduction (Numerical Recipes' tred2, eigenvalues only).
     """
     n = a.shape[0]
     for i in range(n - 1, 0, -1):
@@ -186,6 +192,18 @@ def tridiagonal_eigenvalues(a, d, e):  # pragma: no cover - compiled
     for i in range(1, n):
         e[i - 1] = e[i] * e[i]  # the root-free iteration works on the squared off-diagonal
     e[n - 1] = 0.0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def squared_ql(d, e):  # pragma: no cover - compiled
+    """The eigenvalues of the tridiagonal (``d``, squared off-diagonal ``e``) into ``d``, ascending (``e`` overwritten).
+
+    The root-free implicit QL iteration of Pal, Walker and Kahan on the squared off-diagonal
+    (as LAPACK's dsterf: no square root in the inner loop), an off-diagonal entry deflated once
+    its square is below eps^2 |d_m d_m+1|, a last 2 x 2 block in closed form. Returns False if
+    an eigenvalue took more than :data:`JACOBI_SWEEPS` iterations.
+    """
+    n = d.shape[0]
     eps2 = EPS * EPS
     low, iterations = 0, 0
     while low < n:
@@ -233,6 +251,84 @@ def tridiagonal_eigenvalues(a, d, e):  # pragma: no cover - compiled
         d[low] = sigma + gamma
     _sort(d)
     return True
+
+
+LAGUERRE_STEPS = 40
+"""A bound on Laguerre's steps to an extreme eigenvalue (6 to 8 from Gershgorin's bounds for the
+stiffness and frequency matrices of the built-in models; a cluster of equal eigenvalues slows it
+to linear convergence, and beyond the bound the caller takes QL)."""
+
+LAGUERRE_RANGE = 1e40
+"""Gershgorin's bounds beyond which (or, in size, below whose inverse) the iteration is not tried:
+the characteristic polynomial of a 6 x 6 holds sixth powers of them."""
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _laguerre_step(d, e, x):  # pragma: no cover - compiled
+    """Laguerre's step at x for p(x) = det(T - x I) of the tridiagonal (``d``, squared off-diagonal ``e``): the next iterate is x - step.
+
+    p, p' and p'' by the three-term recurrence p_k = (d_k - x) p_k-1 - e_k-1 p_k-2; zero at a root.
+    """
+    n = d.shape[0]
+    p0, p1 = 1.0, d[0] - x
+    dp0, dp1 = 0.0, -1.0
+    ddp0, ddp1 = 0.0, 0.0
+    for k in range(1, n):
+        t, b = d[k] - x, e[k - 1]
+        p2 = t * p1 - b * p0
+        dp2 = t * dp1 - p1 - b * dp0
+        ddp2 = t * ddp1 - 2.0 * dp1 - b * ddp0
+        p0, p1, dp0, dp1, ddp0, ddp1 = p1, p2, dp1, dp2, ddp1, ddp2
+    if p1 == 0.0:
+        return 0.0
+    g = dp1 / p1
+    h = g * g - ddp1 / p1
+    q = (n - 1) * (n * h - g * g)
+    root = np.sqrt(q) if q > 0.0 else 0.0
+    denominator = g - root if g < 0.0 else g + root  # the larger in size
+    return n / denominator if denominator != 0.0 else 0.0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def tridiagonal_extremes(d, e):  # pragma: no cover - compiled
+    """The smallest and the largest eigenvalue of the tridiagonal (``d``, squared off-diagonal ``e``, as :func:`tridiagonalize` leaves them; read only).
+
+    Returns (converged, smallest, largest). Laguerre's iteration on p(x) = det(T - x I) from
+    Gershgorin's lower and upper bounds: p has only real roots, so from outside them the iterates
+    move monotonically to the nearest root, cubically once near it (Wilkinson, The Algebraic
+    Eigenvalue Problem, 7.10). Each chain stops where its step no longer moves it inwards or is
+    below 4 eps of it; the two are interleaved (independent, so the processor overlaps them).
+    The error is that of the recurrence, backward stable: ~eps |T|, as QL's. Not converged
+    after :data:`LAGUERRE_STEPS` steps, or where a bound is beyond :data:`LAGUERRE_RANGE`.
+    """
+    n = d.shape[0]
+    low, high = np.inf, -np.inf
+    for i in range(n):
+        radius = (np.sqrt(e[i]) if i < n - 1 else 0.0) + (np.sqrt(e[i - 1]) if i > 0 else 0.0)
+        low = min(low, d[i] - radius)
+        high = max(high, d[i] + radius)
+    size = max(abs(low), abs(high))
+    if not (1.0 / LAGUERRE_RANGE < size < LAGUERRE_RANGE):
+        return False, np.nan, np.nan
+    rising, falling = True, True
+    for _ in range(LAGUERRE_STEPS):
+        if rising:
+            step = low - _laguerre_step(d, e, low)
+            if not step > low:
+                rising = False
+            else:
+                rising = step - low > 4.0 * EPS * abs(step)
+                low = step
+        if falling:
+            step = high - _laguerre_step(d, e, high)
+            if not step < high:
+                falling = False
+            else:
+                falling = high - step > 4.0 * EPS * abs(step)
+                high = step
+        if not (rising or falling):
+            return True, low, high
+    return False, low, high
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -329,7 +425,11 @@ def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
         for i in range(6):
             for j in range(6):
                 whole[i, j] = k[p, i, j] * s[i] * s[j]
-        if tridiagonal_eigenvalues(whole, eig6, work6):
+        tridiagonalize(whole, eig6, work6)
+        converged, smallest, largest = tridiagonal_extremes(eig6, work6)
+        if converged and smallest > 0.0:  # positive definite: the extremes are the sizes'
+            out[p, 8] = largest / smallest
+        elif squared_ql(eig6, work6):
             largest, smallest = 0.0, np.inf
             for i in range(6):
                 largest = max(largest, abs(eig6[i]))

@@ -15,7 +15,7 @@ pose in scalar code:
 - M_x = M_platform(R) + sum G_i^T M_B,i G_i (M_x = L L^T, Cholesky), a pose singular where
   the scaled M_x's eigenvalues spread beyond 1e12 (certainly not where tr(S M S) tr((S M S)^-1)
   < 1e12, which bounds their ratio; else by Householder and QL), and omega^2 the eigenvalues
-  of L^-1 K L^-T.
+  of L^-1 K L^-T (Householder and QL; the smallest alone by Laguerre's iteration for f1).
 
 Limits: the legs of :func:`parastiff.modes.batch.frequencies_many` with three or four
 joint-rate columns (every two-force leg of the built-in models); others take the numpy path.
@@ -26,7 +26,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .compiled_indices import BLOCK, PARALLEL_FROM, tridiagonal_eigenvalues
+from .compiled_indices import BLOCK, PARALLEL_FROM, squared_ql, tridiagonal_eigenvalues, tridiagonal_extremes, tridiagonalize
 from .numba_backend import launch_guard
 
 JOINT_COLUMNS = 21
@@ -257,9 +257,13 @@ def _reflected_mass(chains, massive, leg, joints, virtual, trig, stretch, tip, a
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def frequency_rows(
     poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch,
-    chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, start, stop,
+    chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, lowest_only, omega_squared, masses, singular, start, stop,
 ):  # pragma: no cover - compiled  # fmt: skip
-    """Rows ``start:stop``: M_x into ``masses``, omega^2 (ascending) into ``omega_squared``, True into ``singular`` where M_x is."""
+    """Rows ``start:stop``: M_x into ``masses``, omega^2 (ascending) into ``omega_squared``, True into ``singular`` where M_x is.
+
+    ``lowest_only``: the smallest omega^2 alone, into the first column, by Laguerre's iteration
+    (:func:`.compiled_indices.tridiagonal_extremes`; all six by QL where it does not converge).
+    """
     n_limb = base_points.shape[0]
     r = np.empty((3, 3))
     m_b = np.empty((3, 3))
@@ -390,7 +394,14 @@ def frequency_rows(
                     v += tmp[i, k] * inv_lower[j, k]
                 a[i, j] = v
                 a[j, i] = v
-        if not tridiagonal_eigenvalues(a, eig, work):
+        tridiagonalize(a, eig, work)
+        if lowest_only:
+            converged, lowest, _ = tridiagonal_extremes(eig, work)
+            if converged:
+                singular[p] = False
+                omega_squared[p, 0] = lowest
+                continue
+        if not squared_ql(eig, work):
             continue
         singular[p] = False
         for i in range(6):
@@ -399,28 +410,33 @@ def frequency_rows(
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def frequencies_serial(
-    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular,
+    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, lowest_only, omega_squared, masses, singular,
 ):  # pragma: no cover - compiled  # fmt: skip
     """:func:`frequency_rows` of every pose on the calling thread."""
     frequency_rows(
-        poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, 0, poses.shape[0],
+        poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, lowest_only, omega_squared, masses, singular, 0, poses.shape[0],
     )  # fmt: skip
 
 
 @numba.njit(cache=True, nogil=True, parallel=True, error_model="numpy")
 def frequencies_parallel(
-    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular,
+    poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, lowest_only, omega_squared, masses, singular,
 ):  # pragma: no cover - compiled  # fmt: skip
     """:func:`frequency_rows`, blocks of :data:`BLOCK` poses spread over numba's threads."""
     n = poses.shape[0]
     for b in numba.prange((n + BLOCK - 1) // BLOCK):
         frequency_rows(
-            poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, omega_squared, masses, singular, b * BLOCK, min(n, (b + 1) * BLOCK),
+            poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch, chains, joint_counts, virtual, closed, platform_mass, platform_first, platform_second, length, lowest_only, omega_squared, masses, singular, b * BLOCK, min(n, (b + 1) * BLOCK),
         )  # fmt: skip
 
 
-def frequencies(inputs: tuple[np.ndarray | float, ...], n_pose: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def frequencies(
+    inputs: tuple[np.ndarray | float, ...], n_pose: int, lowest_only: bool = False
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """omega^2 (N x 6 [rad^2/s^2], ascending; NaN where singular), M_x (N x 6 x 6) and the singular mask of ``n_pose`` poses.
+
+    ``lowest_only``: the first column alone (the others NaN but where Laguerre's iteration did
+    not converge and QL gave all six).
 
     ``inputs``: poses, K, base points, the legs' points in the platform frame, home lengths,
     the two-axis solver's projections, polynomial, gamma factor and home branch, the chain
@@ -432,7 +448,7 @@ def frequencies(inputs: tuple[np.ndarray | float, ...], n_pose: int) -> tuple[np
     omega_squared = np.full((n_pose, 6), np.nan)
     masses = np.empty((n_pose, 6, 6))
     singular = np.zeros(n_pose, dtype=np.bool_)
-    args = (*inputs, omega_squared, masses, singular)
+    args = (*inputs, bool(lowest_only), omega_squared, masses, singular)
     if n_pose >= PARALLEL_FROM:
         with launch_guard():
             frequencies_parallel(*args)
