@@ -176,6 +176,53 @@ def test_f1_from_the_evaluations_batch_is_frequencies_manys_first():
     np.testing.assert_allclose(f1, reference.frequencies[:, 0], rtol=1e-12)
 
 
+def test_the_compiled_margins_are_the_numpy_ones_bit_for_bit(monkeypatch):
+    # one pass a bound (batch/kernels/compiled_margins.py) against numpy's passes: the same
+    # operations element by element, so the same bits; with NaN and infinite values the
+    # failed margin and the largest float, and the first NaN the worst, as numpy's
+    pytest.importorskip("numba")
+    import parastiff.synthesis.evaluate as evaluation
+    from parastiff.synthesis.spec import Constraint
+
+    spec = read_spec(
+        {
+            **PROBLEM,
+            "args": {**PROBLEM["args"], "base_cone": 60, "platform_cone": 75},
+            "workspace": {"x": [-0.02, 0.02, 4], "y": [-0.02, 0.02, 3], "yaw": [-0.1, 0.1, 3]},
+            "constraint": [
+                {"index": "stiffness_z", "min": 9.5e9},
+                {"index": "joint_angle", "max": 30.0},
+                {"index": "min_rotational_stiffness", "min": 1e5, "max": 1e9},
+                {"index": "leg_clearance", "min": 0.01},
+            ],
+        }
+    )
+    candidate = CandidateCache(spec).candidate({"height": 0.3, "platform_radius": 0.15})
+    compiled_kernels = evaluation.margin_kernels
+    assert compiled_kernels() is not None
+    compiled = evaluate(candidate, spec)
+    monkeypatch.setattr(evaluation, "margin_kernels", lambda: None)
+    reference = evaluate(candidate, spec)
+    np.testing.assert_array_equal(compiled.margins, reference.margins)
+    assert compiled.bounds == reference.bounds
+    rng = np.random.default_rng(3)
+    for trial in range(60):  # NaN and infinities through both paths
+        values = rng.normal(size=(int(rng.integers(1, 30)), int(rng.integers(1, 5)))) * 10.0 ** float(rng.integers(-3, 9))
+        values[rng.random(values.shape) < 0.1] = np.nan
+        values[rng.random(values.shape) < 0.05] = np.inf * rng.choice([-1.0, 1.0])
+        bound = float(rng.normal())
+        constraint = Constraint("stiffness_x", min=bound) if trial % 2 else Constraint("stiffness_x", max=bound)
+        found = []
+        for kernels in (compiled_kernels, lambda: None):
+            monkeypatch.setattr(evaluation, "margin_kernels", kernels)
+            bounds, margins = [], []
+            evaluation._bound_margins(constraint, values, None, bounds, margins)
+            found.append((bounds[0], margins[0]))
+        (fast, fast_margin), (slow, slow_margin) = found
+        np.testing.assert_array_equal(fast_margin, slow_margin)
+        assert fast.pose == slow.pose and (fast.value == slow.value or (np.isnan(fast.value) and np.isnan(slow.value)))
+
+
 def test_forward_differences_agree_with_central_ones():
     spec = read_spec(PROBLEM)
     problem = Problem(spec, CandidateCache(spec))

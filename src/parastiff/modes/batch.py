@@ -314,6 +314,15 @@ def first_frequencies_of_batch(
     (:func:`parastiff.batch.kernels.compiled_indices.tridiagonal_extremes`; the two agree to
     rounding: tests); the numpy path is :func:`frequencies_of_batch`'s.
     """
+    inertia = mech.batch_inertia
+    status = np.array(stiff.status)
+    compiled = backend != "numpy" and numba_backend.available() and inertia.kernel_tables is not None
+    if compiled and stiff.stiffness_matrix is not None and (status == OK).all():  # the common case: no result of six columns
+        from ..batch.kernels.compiled_modes import frequencies
+
+        omega_squared, _, singular = frequencies(compiled_inputs(mech, stiff.poses, stiff.stiffness_matrix, payload), len(status), True)
+        status[singular] = SINGULAR
+        return frequencies_hz(omega_squared[:, 0]), status  # NaN where singular
     result = _of_batch(mech, stiff, payload, backend, lowest_only=True)
     return np.asarray(result.frequencies[:, 0]), np.asarray(result.status)
 

@@ -20,11 +20,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..batch import analyze_many
+from ..batch.kernels import numba_backend
 from ..batch.kernels.status import NAMES, OK
 from ..workspace.map_indices import MAP_INDICES, MapLoad, stiffness_stack
 from .candidates import Candidate
@@ -176,13 +178,30 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
     )
 
 
+def margin_kernels() -> Any:
+    """:mod:`parastiff.batch.kernels.compiled_margins` where numba is installed, else None (the numpy path below, its reference)."""
+    if not numba_backend.available():
+        return None
+    from ..batch.kernels import compiled_margins
+
+    return compiled_margins
+
+
 def _bound_margins(c: Constraint, values: Array, scale: float | None, bounds: list[Bound], margins: list[Array]) -> None:
+    kernels = margin_kernels() if values.size else None
     for kind, bound in (("min", c.min), ("max", c.max)):
         if bound is None:
             continue
+        size = max(abs(bound), scale or 0.0, 1e-300)
+        if kernels is not None:  # one pass: the numpy lines below, element by element
+            values = np.ascontiguousarray(values)
+            margin = np.empty(values.size)
+            at = kernels.bound_margins(values, float(bound), float(size), kind == "min", FAILED_MARGIN, margin)
+            bounds.append(Bound(c.index, kind, bound, float(values.ravel()[at]), at // values.shape[1]))
+            margins.append(margin)
+            continue
         value, pose = worst(values, "max" if kind == "min" else "min")
         bounds.append(Bound(c.index, kind, bound, value, pose))
-        size = max(abs(bound), scale or 0.0, 1e-300)
         margin = (np.subtract(values, bound) if kind == "min" else np.subtract(bound, values)).ravel()
         margin /= size
         margins.append(
@@ -202,10 +221,17 @@ def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds
     if not moving.all():
         lengths, low, high = lengths[:, moving], low[moving], high[moving]
     stroke = np.maximum(high - low, 1e-9)
+    kernels = margin_kernels() if lengths.size else None
     for kind, limit in (("min", low), ("max", high)):
-        margin = np.subtract(lengths, limit) if kind == "min" else np.subtract(limit, lengths)
-        margin /= stroke
-        row, col = divmod(int(np.argmin(margin)), margin.shape[1])
+        if kernels is not None:
+            lengths = np.ascontiguousarray(lengths)
+            margin: Array = np.empty(lengths.shape)
+            at = kernels.column_margins(lengths, np.ascontiguousarray(limit, dtype=np.float64), stroke, kind == "min", False, margin)
+        else:
+            margin = np.subtract(lengths, limit) if kind == "min" else np.subtract(limit, lengths)
+            margin /= stroke
+            at = int(np.argmin(margin))
+        row, col = divmod(at, margin.shape[1])
         bounds.append(Bound("leg_length", kind, float(limit[col]), float(lengths[row, col]), int(row)))
         margins.append(margin.ravel())
 
@@ -223,9 +249,16 @@ def _cone_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: 
     angles = index_values(candidate, "joint_angle", poses, spec, memo)
     if not limited.all():
         angles, cones = angles[:, limited], cones[limited]
-    margin = np.subtract(cones, angles)
-    np.radians(margin, out=margin)
-    row, col = divmod(int(np.argmin(margin)), margin.shape[1])
+    kernels = margin_kernels() if angles.size else None
+    if kernels is not None:
+        angles = np.ascontiguousarray(angles)
+        margin: Array = np.empty(angles.shape)
+        at = kernels.column_margins(angles, np.ascontiguousarray(cones), np.full(cones.shape, kernels.DEGREE), False, True, margin)
+    else:
+        margin = np.subtract(cones, angles)
+        np.radians(margin, out=margin)
+        at = int(np.argmin(margin))
+    row, col = divmod(at, margin.shape[1])
     bounds.append(Bound("joint_angle", "max", float(cones[col]), float(angles[row, col]), int(row)))
     margins.append(margin.ravel())
 

@@ -254,7 +254,7 @@ def leg_table(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array
             np.ascontiguousarray(poses, dtype=np.float64),
             pairs,
         )
-        out = (lengths, np.degrees(radians), clearance)
+        out = (lengths, np.degrees(radians, out=radians), clearance)  # the kernel's own array, in place
     else:
         out = leg_table_numpy(record, poses, pairs)
     if load.shared is not None:
