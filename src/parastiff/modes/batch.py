@@ -302,34 +302,6 @@ def frequencies_of_batch(
         InvalidInputError: a batch without K, or legs that are not two-force legs.
 
     """
-    return _of_batch(mech, stiff, payload, backend, lowest_only=False)
-
-
-def first_frequencies_of_batch(
-    mech: Mechanism, stiff: StiffnessBatchResult, payload: Payload | None = None, *, backend: str = "auto"
-) -> tuple[Array, NDArray[np.int8]]:
-    """f1 [Hz] (N; NaN where the status is not ok) and the N statuses of :func:`frequencies_of_batch`, f1 alone.
-
-    Compiled, the smallest omega^2 comes by Laguerre's iteration instead of all six by QL
-    (:func:`parastiff.batch.kernels.compiled_indices.tridiagonal_extremes`; the two agree to
-    rounding: tests); the numpy path is :func:`frequencies_of_batch`'s.
-    """
-    inertia = mech.batch_inertia
-    status = np.array(stiff.status)
-    compiled = backend != "numpy" and numba_backend.available() and inertia.kernel_tables is not None
-    if compiled and stiff.stiffness_matrix is not None and (status == OK).all():  # the common case: no result of six columns
-        from ..batch.kernels.compiled_modes import frequencies
-
-        omega_squared, _, singular = frequencies(compiled_inputs(mech, stiff.poses, stiff.stiffness_matrix, payload), len(status), True)
-        status[singular] = SINGULAR
-        return frequencies_hz(omega_squared[:, 0]), status  # NaN where singular
-    result = _of_batch(mech, stiff, payload, backend, lowest_only=True)
-    return np.asarray(result.frequencies[:, 0]), np.asarray(result.status)
-
-
-def _of_batch(
-    mech: Mechanism, stiff: StiffnessBatchResult, payload: Payload | None, backend: str, lowest_only: bool
-) -> FrequencyBatchResult:
     inertia = mech.batch_inertia
     stiffness = stiff.stiffness_matrix
     if stiffness is None:
@@ -347,7 +319,7 @@ def _of_batch(
             stiffness if every else np.asarray(stiffness)[good],
             payload,
         )
-        omega_squared, m_x, singular = compiled(inputs, good.size, lowest_only)
+        omega_squared, m_x, singular = compiled(inputs, good.size)
         if every:
             masses = m_x
         else:
@@ -374,6 +346,34 @@ def _of_batch(
             omega_squared, _ = generalized_modes(np.asarray(stiffness)[keep], masses[keep], canonical=False)  # frequencies only
             frequencies[keep] = frequencies_hz(omega_squared)
     return _frequency_result(stiff.poses, stiffness, status, frequencies, masses)
+
+
+def first_frequencies_of_batch(
+    mech: Mechanism, stiff: StiffnessBatchResult, payload: Payload | None = None, *, backend: str = "auto"
+) -> tuple[Array, NDArray[np.int8]]:
+    """f1 [Hz] (N; NaN where the status is not ok) and the N statuses of :func:`frequencies_of_batch`, f1 alone.
+
+    Compiled, the smallest omega^2 comes by Laguerre's iteration instead of all six by QL
+    (:func:`parastiff.batch.kernels.compiled_indices.tridiagonal_extremes`; the two agree to
+    rounding: tests); the numpy path is :func:`frequencies_of_batch`'s.
+    """
+    inertia = mech.batch_inertia
+    status = np.array(stiff.status)
+    stiffness = stiff.stiffness_matrix
+    if stiffness is None or backend == "numpy" or not numba_backend.available() or inertia.kernel_tables is None:
+        result = frequencies_of_batch(mech, stiff, payload, backend=backend)
+        return np.asarray(result.frequencies[:, 0]), np.asarray(result.status)
+    from ..batch.kernels.compiled_modes import frequencies
+
+    good = np.flatnonzero(status == OK)
+    every = good.size == len(status)  # the common case: no copies of the poses and of K
+    first = np.full(len(status), np.nan)
+    if good.size:
+        poses, k = (stiff.poses, stiffness) if every else (np.asarray(stiff.poses)[good], np.asarray(stiffness)[good])
+        omega_squared, _, singular = frequencies(compiled_inputs(mech, poses, k, payload), good.size, True)
+        status[good[singular]] = SINGULAR
+        first[good] = frequencies_hz(omega_squared[:, 0])  # NaN where singular
+    return first, status
 
 
 def _frequency_result(poses: Array, stiffness: Array, status: NDArray[np.int8], frequencies: Array, masses: Array) -> FrequencyBatchResult:

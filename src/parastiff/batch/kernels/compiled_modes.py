@@ -262,12 +262,14 @@ def frequency_rows(
     """Rows ``start:stop``: M_x into ``masses``, omega^2 (ascending) into ``omega_squared``, True into ``singular`` where M_x is.
 
     ``lowest_only``: the smallest omega^2 alone, into the first column, by Laguerre's iteration
-    (:func:`.compiled_indices.tridiagonal_extremes`; all six by QL where it does not converge).
+    (:func:`.compiled_indices.tridiagonal_extremes`; all six by QL where it does not converge),
+    and no M_x into ``masses`` (it may hold no rows).
     """
     n_limb = base_points.shape[0]
     r = np.empty((3, 3))
     m_b = np.empty((3, 3))
     total = np.empty((6, 6))
+    mass_x = np.empty((6, 6))
     scaled = np.empty((6, 6))
     lower = np.zeros((6, 6))
     inv_lower = np.zeros((6, 6))
@@ -339,11 +341,15 @@ def frequency_rows(
                     total[3 + i, 3 + j] -= value
         for i in range(6):
             for j in range(6):
-                masses[p, i, j] = 0.5 * (total[i, j] + total[j, i])
+                mass_x[i, j] = 0.5 * (total[i, j] + total[j, i])
+        if not lowest_only:
+            for i in range(6):
+                for j in range(6):
+                    masses[p, i, j] = mass_x[i, j]
         singular[p] = True
         positive = True  # Cholesky M = L L^T (a failure: M is not positive definite, so singular)
         for j in range(6):
-            d = masses[p, j, j]
+            d = mass_x[j, j]
             for k in range(j):
                 d -= lower[j, k] * lower[j, k]
             if not d > 0.0:
@@ -351,7 +357,7 @@ def frequency_rows(
                 break
             lower[j, j] = np.sqrt(d)
             for i in range(j + 1, 6):
-                v = masses[p, i, j]
+                v = mass_x[i, j]
                 for k in range(j):
                     v -= lower[i, k] * lower[j, k]
                 lower[i, j] = v / lower[j, j]
@@ -370,7 +376,7 @@ def frequency_rows(
         # 1 / tr((S M S)^-1) <= lambda_min and lambda_max <= tr(S M S) already keep it, else decided by the eigenvalues
         trace, inverse_trace = 0.0, 0.0
         for i in range(6):
-            trace += masses[p, i, i] * s[i] * s[i]
+            trace += mass_x[i, i] * s[i] * s[i]
             column = 0.0
             for row in range(i, 6):
                 column += inv_lower[row, i] * inv_lower[row, i]  # (M^-1)_ii = sum_r (L^-1)_ri^2
@@ -378,7 +384,7 @@ def frequency_rows(
         if not 1.0 > INERTIA_TOLERANCE * trace * inverse_trace:
             for i in range(6):
                 for j in range(6):
-                    scaled[i, j] = masses[p, i, j] * s[i] * s[j]
+                    scaled[i, j] = mass_x[i, j] * s[i] * s[j]
             if not tridiagonal_eigenvalues(scaled, eig, work) or not eig[0] > INERTIA_TOLERANCE * eig[5]:
                 continue
         for i in range(6):  # A = L^-1 K_sym L^-T (L^-1 lower triangular; A symmetric: its lower triangle, mirrored)
@@ -436,7 +442,8 @@ def frequencies(
     """omega^2 (N x 6 [rad^2/s^2], ascending; NaN where singular), M_x (N x 6 x 6) and the singular mask of ``n_pose`` poses.
 
     ``lowest_only``: the first column alone (the others NaN but where Laguerre's iteration did
-    not converge and QL gave all six).
+    not converge and QL gave all six), and no M_x (an empty stack: 288 bytes a pose less to
+    allocate and write).
 
     ``inputs``: poses, K, base points, the legs' points in the platform frame, home lengths,
     the two-axis solver's projections, polynomial, gamma factor and home branch, the chain
@@ -446,7 +453,7 @@ def frequencies(
     frame), characteristic length (:func:`parastiff.modes.batch.frequencies_many` builds them).
     """
     omega_squared = np.full((n_pose, 6), np.nan)
-    masses = np.empty((n_pose, 6, 6))
+    masses = np.empty((0 if lowest_only else n_pose, 6, 6))
     singular = np.zeros(n_pose, dtype=np.bool_)
     args = (*inputs, bool(lowest_only), omega_squared, masses, singular)
     if n_pose >= PARALLEL_FROM:
