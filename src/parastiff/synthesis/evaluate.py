@@ -18,6 +18,7 @@ stroke, an angle's in radians.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import Any
@@ -178,8 +179,9 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
     )
 
 
+@functools.cache
 def margin_kernels() -> Any:
-    """:mod:`parastiff.batch.kernels.compiled_margins` where numba is installed, else None (the numpy path below, its reference)."""
+    """:mod:`parastiff.batch.kernels.compiled_margins` where numba is installed, else None (the numpy path below, its reference); looked up once."""
     if not numba_backend.available():
         return None
     from ..batch.kernels import compiled_margins
