@@ -206,9 +206,8 @@ def _bound_margins(c: Constraint, values: Array, scale: float | None, bounds: li
         bounds.append(Bound(c.index, kind, bound, value, pose))
         margin = (np.subtract(values, bound) if kind == "min" else np.subtract(bound, values)).ravel()
         margin /= size
-        margins.append(
-            margin if math.isfinite(margin.sum()) else np.nan_to_num(margin, nan=FAILED_MARGIN)
-        )  # a sum is finite where every term is
+        finite = math.isfinite(margin.sum())  # a sum is finite where every term is
+        margins.append(margin if finite else np.nan_to_num(margin, nan=FAILED_MARGIN))
 
 
 def _stroke_margins(candidate: Candidate, poses: Array, spec: DesignSpec, bounds: list[Bound], margins: list[Array], memo: Memo) -> None:

@@ -16,8 +16,9 @@ is the one place where an index is added: write its function (N x 6 poses and th
   characteristic length, as the condition number does): negative where the load softens
   the platform (compressed legs), of the order of the leg strain.
 - ``f1``: the first natural frequency [Hz] of the platform on its legs, payload included
-  (:meth:`~parastiff.Mechanism.frequencies_many`: the unloaded K and the closed-loop
-  mass matrix; pose by pose for legs it does not take); the wrench and gravity play no part.
+  (:func:`~parastiff.modes.batch.first_frequencies_of_batch`, the batched frequencies with
+  the smallest alone: the unloaded K and the closed-loop mass matrix; pose by pose for legs
+  it does not take); the wrench and gravity play no part.
 - from K of every pose (:func:`~parastiff.batch.analyze_many`, :mod:`parastiff.stiffness.indices`):
   ``min_translational_stiffness`` and ``min_rotational_stiffness`` (the smallest eigenvalue
   of K_tt [N/m], of K_rr [N m/rad]; all three are its columns, its worst column the index), ``translational_condition`` and ``rotational_condition``
@@ -351,7 +352,8 @@ def _stiffness_change(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arr
 def _first_frequency(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
     """f1 of every pose [Hz] by the batched frequencies, f1 alone (:func:`~parastiff.modes.batch.first_frequencies_of_batch`).
 
-    From the batch a caller left in ``load.shared`` (a design's), else its own. For legs it does not take (flexure joints, general legs) pose by pose with
+    From the batch a caller left in ``load.shared`` (a design's), else its own. For legs it
+    does not take (flexure joints, general legs) pose by pose with
     :meth:`~parastiff.Configuration.modes` (~20 ms a pose), NaN where a pose is refused.
     """
     from ..batch import analyze_many
