@@ -1,23 +1,28 @@
-"""Legs whose reflected mass has a closed form: bodies axisymmetric about the leg's line, beyond a free spin.
+"""Legs whose reflected mass has a closed form: bodies axisymmetric about the leg's line.
 
-A two-force leg qualifies when, at home,
+Two kinds of two-force leg qualify. In both, at home, every revolute axis passes through the
+base joint's centre A, the prismatic joint (if any) slides along the leg, and every body with
+mass or inertia sits beyond the joints that turn the leg, its centre of mass on the leg's line
+and its inertia axisymmetric about it:
 
-- every revolute axis passes through the base joint's centre A (the leg turns about A);
-- exactly one revolute is idle (an S joint's spin, angle zero) and lies along the leg, and
-  its prismatic joint, if any, slides along the leg;
-- every body with mass or inertia sits beyond the spin, with its centre of mass on the leg's
-  line and an inertia axisymmetric about it.
+- a **free spin** (an S joint at the base: two turning revolutes and one idle one along the
+  leg, angle zero): the spin is condensed (each body's axial angular rate is free, so the
+  energy is least with it zero);
+- a **Cardan joint** (U: a first axis a1 fixed in the base, a second one across it and across
+  the leg, no spin): the axial angular rate follows from the two axes,
+  w . u = (a1 . u) / |a1 x u| (a2 . v_B) / L, a2 = (a1 x u) / |a1 x u| the second axis.
 
-Its bodies then move by the leg's direction u and length L alone: the spin is condensed
-(each body's axial angular rate is free, so the energy is least with it zero), the tip's
-velocity is v_B = L' u + L w x u, so the transverse angular velocity is w = u x v_B / L, and a
-body with centre at distance d from A along the leg has speed^2 d'^2 + d^2 |w|^2. So
+The bodies then move by the leg's direction u and length L alone. The tip's velocity is
+v_B = L' u + L w x u, so the transverse angular velocity is u x v_B / L and a body with centre at
+distance d from A along the leg has speed^2 d'^2 + d^2 |w_t|^2. So
 
-    M_B = m_s u u^T + m_t (I - u u^T),   m_t L^2 = sum_k (m_k d_k^2 + I_t,k),
+    M_B = m_s u u^T + m_t (I - u u^T) + I_a (a1 . u)^2 / (L^2 |a1 x u|^4) (a1 x u)(a1 x u)^T,
 
-m_s the mass beyond the prismatic joint, d_k = d_k,home + s for a body beyond it and
-d_k,home for the others (s = L - L_home the stretch), I_t,k the body's transverse moment
-about its centre. A constant-length leg (its stretch virtual) has m_s = 0 and d_k = d_k,home.
+m_s the mass beyond the prismatic joint, m_t L^2 = sum_k (m_k d_k^2 + I_t,k) with
+d_k = d_k,home + s for a body beyond it and d_k,home for the others (s = L - L_home the
+stretch), I_t,k and I_a,k the body's transverse and axial moments about its centre, and
+I_a = sum_k I_a,k for a Cardan joint, 0 for a free spin. A constant-length leg (its stretch
+virtual) has m_s = 0 and d_k = d_k,home.
 
 :func:`closed_form_table` gives every leg's row for the compiled frequencies
 (:mod:`parastiff.batch.kernels.compiled_modes`), which take these legs by the formula and
@@ -37,8 +42,9 @@ if TYPE_CHECKING:
 
 Array = NDArray[np.float64]
 
-CLOSED_COLUMNS = 5
-"""A leg's row: qualifies (1.0 or 0.0), m_s [kg], and c0 [kg m^2], c1 [kg m], c2 [kg] with m_t L^2 = c0 + c1 s + c2 s^2."""
+CLOSED_COLUMNS = 9
+"""A leg's row: qualifies (1.0 or 0.0), m_s [kg], c0 [kg m^2], c1 [kg m], c2 [kg] with
+m_t L^2 = c0 + c1 s + c2 s^2, I_a [kg m^2] (0 for a free spin) and the Cardan's first axis a1 (3)."""
 
 SHAPE_TOLERANCE = 1e-12
 """Relative size of what may miss the shape: an axis's direction, a point's distance from a line
@@ -61,10 +67,16 @@ def closed_form_table(legs: tuple[LegChain, ...], base_points: Array, home_direc
 def closed_form_row(leg: LegChain, a: Array, u: Array, length: float) -> Array | None:
     """One leg's row of :func:`closed_form_table`, or None where the leg does not qualify (module docstring)."""
     joints = len(leg.revolute)
-    if joints + leg.virtual_stretch != 4:  # three turning columns and the stretch: one of them the idle spin
-        return None
+    columns = joints + leg.virtual_stretch
     spins = [k for k in range(joints) if leg.revolute[k] and leg.source[k] == 3]
-    if len(spins) != 1 or not _along(leg.axes[spins[0]], u):
+    if columns == 4 and len(spins) == 1 and _along(leg.axes[spins[0]], u):  # a free spin
+        turned, cardan = spins[0], None
+    elif columns == 3 and not spins and joints >= 2 and leg.revolute[0] and leg.revolute[1]:  # a Cardan joint
+        a1, a2 = np.asarray(leg.axes[0]), np.asarray(leg.axes[1])
+        if abs(float(a1 @ a2)) > SHAPE_TOLERANCE or abs(float(a2 @ u)) > SHAPE_TOLERANCE:
+            return None
+        turned, cardan = 1, a1
+    else:
         return None
     slide = joints  # the first joint beyond which bodies slide with the stretch (none: past the last)
     for k in range(joints):
@@ -75,13 +87,13 @@ def closed_form_row(leg: LegChain, a: Array, u: Array, length: float) -> Array |
             return None
         else:
             slide = min(slide, k)
-    sliding_mass, c0, c1, c2 = 0.0, 0.0, 0.0, 0.0
+    sliding_mass, c0, c1, c2, axial_total = 0.0, 0.0, 0.0, 0.0, 0.0
     projector = np.eye(3) - np.outer(u, u)
     for k in range(joints):
         mass, inertia = float(leg.masses[k]), np.asarray(leg.inertias[k])
         if mass == 0.0 and not inertia.any():
             continue
-        if k < spins[0] or _off_line(leg.centres[k], a, u, length):
+        if k < turned or _off_line(leg.centres[k], a, u, length):  # it must turn with the leg
             return None
         axial = float(u @ inertia @ u)
         transverse = 0.5 * (float(np.trace(inertia)) - axial)
@@ -90,11 +102,14 @@ def closed_form_row(leg: LegChain, a: Array, u: Array, length: float) -> Array |
             return None
         d = float((np.asarray(leg.centres[k]) - a) @ u)
         c0 += mass * d * d + transverse
+        axial_total += axial
         if k >= slide:
             sliding_mass += mass
             c1 += 2.0 * mass * d
             c2 += mass
-    return np.array([1.0, sliding_mass, c0, c1, c2])
+    if cardan is None:
+        return np.array([1.0, sliding_mass, c0, c1, c2, 0.0, 0.0, 0.0, 0.0])
+    return np.array([1.0, sliding_mass, c0, c1, c2, axial_total, *cardan])
 
 
 def _along(axis: Array, u: Array) -> bool:

@@ -314,13 +314,23 @@ def frequency_rows(
             for i in range(3):
                 axis[i] /= size
             stretch = size - home_lengths[leg]
-            if closed[leg, 0] > 0.5:  # M_B = m_s u u^T + m_t (I - u u^T), m_t L^2 = c0 + c1 s + c2 s^2 (modes/axisymmetric_legs.py)
+            if closed[leg, 0] > 0.5:  # M_B in closed form (modes/axisymmetric_legs.py)
                 transverse = (closed[leg, 2] + stretch * (closed[leg, 3] + stretch * closed[leg, 4])) / (size * size)
                 axial = closed[leg, 1] - transverse
                 for i in range(3):
                     for j in range(3):
                         m_b[i, j] = axial * axis[i] * axis[j]
                     m_b[i, i] += transverse
+                if closed[leg, 5] != 0.0:  # a Cardan joint: + I_a (a1 . u)^2 / (L^2 |a1 x u|^4) (a1 x u)(a1 x u)^T
+                    a1x, a1y, a1z = closed[leg, 6], closed[leg, 7], closed[leg, 8]
+                    wx, wy, wz = a1y * axis[2] - a1z * axis[1], a1z * axis[0] - a1x * axis[2], a1x * axis[1] - a1y * axis[0]
+                    along = a1x * axis[0] + a1y * axis[1] + a1z * axis[2]
+                    across = wx * wx + wy * wy + wz * wz
+                    twist = closed[leg, 5] * along * along / (size * size * across * across)
+                    w = (wx, wy, wz)
+                    for i in range(3):
+                        for j in range(3):
+                            m_b[i, j] += twist * w[i] * w[j]
             else:
                 _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
                 _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
@@ -448,7 +458,7 @@ def frequencies(
     ``inputs``: poses, K, base points, the legs' points in the platform frame, home lengths,
     the two-axis solver's projections, polynomial, gamma factor and home branch, the chain
     table (n x :data:`MAX_JOINTS` x :data:`JOINT_COLUMNS`), joint counts, virtual-stretch
-    flags, the legs' closed forms (n x 5, :mod:`parastiff.modes.axisymmetric_legs`; a row
+    flags, the legs' closed forms (n x 9, :mod:`parastiff.modes.axisymmetric_legs`; a row
     of zeros takes the leg by its chain), platform mass, first moment (3) and second moment about P (3 x 3, platform
     frame), characteristic length (:func:`parastiff.modes.batch.frequencies_many` builds them).
     """
