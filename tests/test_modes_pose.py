@@ -208,6 +208,17 @@ def test_the_compiled_frequencies_are_the_numpy_ones_over_a_workspace(name: str)
     np.testing.assert_allclose(compiled.frequencies, reference.frequencies, rtol=1e-10)
     scale = np.nanmax(np.abs(reference.mass_matrices))
     np.testing.assert_allclose(compiled.mass_matrices, reference.mass_matrices, rtol=0, atol=1e-12 * scale)
+    # the built-in legs take their closed form (modes/axisymmetric_legs.py); their chains, the
+    # path of every other leg, against the same reference
+    from parastiff.batch.kernels.compiled_modes import frequencies
+    from parastiff.modes.batch import compiled_inputs
+
+    ok = reference.ok
+    inputs = compiled_inputs(mech, reference.poses[ok], reference.stiffness_matrices[ok], payload, closed_forms=False)
+    omega_squared, masses, singular = frequencies(inputs, int(ok.sum()))
+    assert not singular.any()
+    np.testing.assert_allclose(masses, reference.mass_matrices[ok], rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(np.sqrt(omega_squared) / (2.0 * np.pi), reference.frequencies[ok], rtol=1e-10)
 
 
 @pytest.mark.parametrize("name", BATCH_MODELS)
