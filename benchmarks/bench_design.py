@@ -14,8 +14,8 @@
 
 Run: .venv/bin/python benchmarks/bench_design.py [--repeat 7] [--nsga] [--dask]
 
-Medians over ``--repeat`` runs after a warm-up, with the load average at the start and the
-end (the machine may be shared). Results: docs/design.md, "Speed".
+Medians over ``--repeat`` runs after a warm-up (the evaluations over :data:`EVALUATIONS`),
+with the load average at the start and the end (the machine may be shared). Results: docs/design.md, "Speed".
 """
 
 from __future__ import annotations
@@ -44,6 +44,8 @@ CONSTRAINTS = [
     {"index": "condition", "max": 1e3},
 ]
 CLI_SPEC = ROOT / "examples" / "design" / "stewart_gough_stiffness.toml"
+EVALUATIONS = 300
+"""Runs of each evaluation timed (a few ms each: enough for a median that a burst on the shared host does not move)."""
 
 
 def median_ms(function, repeat: int) -> tuple[float, float, float]:  # type: ignore[no-untyped-def]
@@ -91,10 +93,10 @@ def main() -> None:
     print(f"candidate by the replay + load            {m:8.2f} ms ({lo:.2f}..{hi:.2f})")
     assert replayed.xacro_runs == 0
     candidate = CandidateCache(spec).candidate({"height": 0.43, "platform_radius": 0.15})
-    m1, lo, hi = median_ms(lambda: evaluate(candidate, spec), args.repeat)
+    m1, lo, hi = median_ms(lambda: evaluate(candidate, spec), EVALUATIONS)
     print(f"evaluate, 1000 poses, 5 constraints       {m1:8.2f} ms ({lo:.2f}..{hi:.2f})")
     with_f1 = read_spec({**base, "constraint": [*CONSTRAINTS, {"index": "f1", "min": 50.0}]})
-    m2, lo, hi = median_ms(lambda: evaluate(candidate, with_f1), max(3, args.repeat // 2))
+    m2, lo, hi = median_ms(lambda: evaluate(candidate, with_f1), EVALUATIONS)
     print(f"evaluate, the same and f1                 {m2:8.2f} ms ({lo:.2f}..{hi:.2f})   f1's share {m2 - m1:.2f} ms")
     command = [sys.executable, "-m", "parastiff", "design", str(CLI_SPEC), "--json"]
     times = []
