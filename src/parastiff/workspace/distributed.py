@@ -215,24 +215,38 @@ def _run_all(
     queued = iter(range(len(tasks)))
     done = poses_done = 0
     last_worker = time.monotonic()
+
+    def gone() -> bool:
+        return str(getattr(client, "status", "running")) in CLIENT_GONE
+
+    def lost() -> ClusterError:
+        return ClusterError(
+            f"lost the connection to the Dask scheduler at {runner.address}: the client gave up reconnecting "
+            f"({len(tasks) - done} of {len(tasks)} sweep tasks unfinished)"
+        )
+
     while done < len(tasks):
-        while len(runner.in_flight) < window and (index := next(queued, None)) is not None:
-            runner.submit(index, tasks[index])
-        finished = runner.wait()
-        for future in finished:
-            index = runner.in_flight.pop(future)
-            stats = runner.result(future, index, tasks[index])
-            if stats is not None:
-                results[index] = stats
-                done += 1
-                poses_done += tasks[index].size
-                if progress is not None:
-                    progress(poses_done, total)
-        if not finished and str(getattr(client, "status", "running")) in CLIENT_GONE:
-            raise ClusterError(
-                f"lost the connection to the Dask scheduler at {runner.address}: the client gave up reconnecting "
-                f"({len(tasks) - done} of {len(tasks)} sweep tasks unfinished)"
-            )
+        try:
+            while len(runner.in_flight) < window and (index := next(queued, None)) is not None:
+                runner.submit(index, tasks[index])
+            finished = runner.wait()
+            for future in finished:
+                index = runner.in_flight.pop(future)
+                stats = runner.result(future, index, tasks[index])
+                if stats is not None:
+                    results[index] = stats
+                    done += 1
+                    poses_done += tasks[index].size
+                    if progress is not None:
+                        progress(poses_done, total)
+        except ParastiffError:
+            raise
+        except Exception:  # noqa: BLE001 - a client that gave up on its scheduler refuses a submit or a result ("Client is closed")
+            if gone():
+                raise lost() from None
+            raise
+        if not finished and gone():
+            raise lost()
         workers = None if finished else runner.workers()
         if finished or workers:
             last_worker = time.monotonic()
