@@ -312,14 +312,8 @@ def frequencies_of_batch(
     if good.size and backend != "numpy" and numba_backend.available() and inertia.kernel_tables is not None:
         from ..batch.kernels.compiled_modes import frequencies as compiled
 
-        every = good.size == n  # the common case: no copies of the poses and of K
-        inputs = compiled_inputs(
-            mech,
-            stiff.poses if every else np.asarray(stiff.poses)[good],
-            stiffness if every else np.asarray(stiffness)[good],
-            payload,
-        )
-        omega_squared, m_x, singular = compiled(inputs, good.size)
+        every = good.size == n
+        omega_squared, m_x, singular = compiled(_reachable_inputs(mech, stiff.poses, stiffness, good, n, payload), good.size)
         if every:
             masses = m_x
         else:
@@ -366,11 +360,10 @@ def first_frequencies_of_batch(
     from ..batch.kernels.compiled_modes import frequencies
 
     good = np.flatnonzero(status == OK)
-    every = good.size == len(status)  # the common case: no copies of the poses and of K
     first = np.full(len(status), np.nan)
     if good.size:
-        poses, k = (stiff.poses, stiffness) if every else (np.asarray(stiff.poses)[good], np.asarray(stiffness)[good])
-        omega_squared, _, singular = frequencies(compiled_inputs(mech, poses, k, payload), good.size, True)
+        inputs = _reachable_inputs(mech, stiff.poses, stiffness, good, len(status), payload)
+        omega_squared, _, singular = frequencies(inputs, good.size, True)
         status[good[singular]] = SINGULAR
         first[good] = frequencies_hz(omega_squared[:, 0])  # NaN where singular
     return first, status
@@ -380,6 +373,15 @@ def _frequency_result(poses: Array, stiffness: Array, status: NDArray[np.int8], 
     for owned in (frequencies, masses):  # made here: frozen as they are, not copied
         owned.setflags(write=False)
     return FrequencyBatchResult(read_only(poses), freeze(status), read_only(frequencies), read_only(masses), read_only(stiffness))
+
+
+def _reachable_inputs(
+    mech: Mechanism, poses: Array, stiffness: Array, good: NDArray[np.intp], n: int, payload: Payload | None
+) -> tuple[Any, ...]:
+    """:func:`compiled_inputs` of the ``good`` rows of ``n`` poses and their K (no copies when every pose is good, the common case)."""
+    if good.size == n:
+        return compiled_inputs(mech, poses, stiffness, payload)
+    return compiled_inputs(mech, np.asarray(poses)[good], np.asarray(stiffness)[good], payload)
 
 
 def compiled_inputs(

@@ -254,6 +254,31 @@ def _reflected_mass(chains, massive, leg, joints, virtual, trig, stretch, tip, a
                     out[i, j] -= scaled * h[j, 3]
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _closed_reflected_mass(row, axis, length, stretch, out):  # pragma: no cover - compiled
+    """M_B (3 x 3) of a leg with a closed form (its ``row`` of :func:`parastiff.modes.axisymmetric_legs.closed_form_table`) into ``out``.
+
+    ``axis``: the unit leg direction u, ``length`` L [m], ``stretch`` L - L_home [m]:
+    m_s u u^T + m_t (I - u u^T), and for a Cardan joint + I_a (a1 . u)^2 / (L^2 |a1 x u|^4) (a1 x u)(a1 x u)^T.
+    """
+    transverse = (row[2] + stretch * (row[3] + stretch * row[4])) / (length * length)
+    axial = row[1] - transverse
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = axial * axis[i] * axis[j]
+        out[i, i] += transverse
+    if row[5] != 0.0:
+        a1x, a1y, a1z = row[6], row[7], row[8]
+        wx, wy, wz = a1y * axis[2] - a1z * axis[1], a1z * axis[0] - a1x * axis[2], a1x * axis[1] - a1y * axis[0]
+        along = a1x * axis[0] + a1y * axis[1] + a1z * axis[2]
+        across = wx * wx + wy * wy + wz * wz
+        twist = row[5] * along * along / (length * length * across * across)
+        w = (wx, wy, wz)
+        for i in range(3):
+            for j in range(3):
+                out[i, j] += twist * w[i] * w[j]
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def frequency_rows(
     poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch,
@@ -314,23 +339,8 @@ def frequency_rows(
             for i in range(3):
                 axis[i] /= size
             stretch = size - home_lengths[leg]
-            if closed[leg, 0] > 0.5:  # M_B in closed form (modes/axisymmetric_legs.py)
-                transverse = (closed[leg, 2] + stretch * (closed[leg, 3] + stretch * closed[leg, 4])) / (size * size)
-                axial = closed[leg, 1] - transverse
-                for i in range(3):
-                    for j in range(3):
-                        m_b[i, j] = axial * axis[i] * axis[j]
-                    m_b[i, i] += transverse
-                if closed[leg, 5] != 0.0:  # a Cardan joint: + I_a (a1 . u)^2 / (L^2 |a1 x u|^4) (a1 x u)(a1 x u)^T
-                    a1x, a1y, a1z = closed[leg, 6], closed[leg, 7], closed[leg, 8]
-                    wx, wy, wz = a1y * axis[2] - a1z * axis[1], a1z * axis[0] - a1x * axis[2], a1x * axis[1] - a1y * axis[0]
-                    along = a1x * axis[0] + a1y * axis[1] + a1z * axis[2]
-                    across = wx * wx + wy * wy + wz * wz
-                    twist = closed[leg, 5] * along * along / (size * size * across * across)
-                    w = (wx, wy, wz)
-                    for i in range(3):
-                        for j in range(3):
-                            m_b[i, j] += twist * w[i] * w[j]
+            if closed[leg, 0] > 0.5:
+                _closed_reflected_mass(closed[leg], axis, size, stretch, m_b)
             else:
                 _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
                 _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
