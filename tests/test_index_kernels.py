@@ -24,6 +24,7 @@ from parastiff.batch.kernels.compiled_indices import (  # noqa: E402
     symmetric_eigenvalues,
     tridiagonal_eigenvalues,
     tridiagonal_extremes,
+    tridiagonal_lowest,
     tridiagonalize,
 )
 
@@ -112,6 +113,42 @@ def test_the_extreme_eigenvalues_by_laguerre_against_lapack_with_clusters_and_si
             scale = np.abs(reference).max()
             assert abs(smallest - reference[0]) <= 1e-14 * scale and abs(largest - reference[-1]) <= 1e-14 * scale
     assert np.mean(steps_needed) > 0.99  # the rare cluster beyond the bound goes to QL
+
+
+def test_a_warm_start_finds_the_same_extremes_and_falls_back_where_its_point_is_inside():
+    # A neighbouring pose's extremes as guesses: near ones (the point WARM_MARGIN outside them is
+    # outside the spectrum: Sturm's count), far ones, ones inside the spectrum (the count refuses
+    # them: Gershgorin's bounds instead) and NaN. Every start converges to the same root within the
+    # stop's 4 eps (1e-14 of the norm asserted, as for the cold start; 2e-15 measured).
+    from parastiff.batch.kernels.compiled_indices import _outside_spectrum
+
+    rng = np.random.default_rng(21)
+    d, e = np.empty(6), np.empty(6)
+    for trial in range(300):
+        q, _ = np.linalg.qr(rng.normal(size=(6, 6)))
+        spectrum = 10 ** rng.uniform(0, 4, 6) * (rng.choice([-1.0, 1.0], 6) if trial % 5 == 0 else 1.0)
+        if trial % 3 == 1:
+            spectrum[1] = spectrum[0] * (1.0 + 1e-3 * rng.uniform())  # a close pair: slow from afar
+        a = (q * spectrum) @ q.T
+        reference = np.linalg.eigvalsh(0.5 * (a + a.T))
+        tridiagonalize(0.5 * (a + a.T), d, e)
+        scale = np.abs(reference).max()
+        for x in rng.uniform(reference[0] - 0.1 * scale, reference[-1] + 0.1 * scale, 8):  # Sturm's count against LAPACK
+            if min(abs(x - reference)) > 1e-9 * scale:
+                assert _outside_spectrum(d, e, x, True) == (x < reference[0])
+                assert _outside_spectrum(d, e, x, False) == (x > reference[-1])
+        spread = reference[-1] - reference[0]
+        for low_guess, high_guess in (
+            (reference[0] * (1 + 1e-3), reference[-1] * (1 - 1e-3)),  # a neighbour's: just inside, moved out by the margin
+            (reference[0] + 0.5 * spread, reference[-1] - 0.5 * spread),  # deep inside: refused
+            (reference[0] - 3.0 * spread, reference[-1] + 3.0 * spread),  # beyond Gershgorin's bounds: refused
+            (np.nan, np.nan),
+        ):
+            converged, smallest, largest = tridiagonal_extremes(d, e, low_guess, high_guess)
+            lowest_converged, lowest = tridiagonal_lowest(d, e, low_guess)
+            assert converged and lowest_converged
+            assert abs(smallest - reference[0]) <= 1e-14 * scale and abs(largest - reference[-1]) <= 1e-14 * scale
+            assert abs(lowest - reference[0]) <= 1e-14 * scale
 
 
 def test_the_extremes_refuse_entries_beyond_their_range():

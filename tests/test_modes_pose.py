@@ -236,6 +236,33 @@ def test_f1_alone_is_the_first_of_the_six(name: str) -> None:
     np.testing.assert_allclose(first, every.first, rtol=1e-12)
 
 
+@pytest.mark.parametrize("name", ["paper_6sps", "hexapod_6ups"])
+def test_f1_alone_over_a_grid_starts_from_the_last_pose_and_its_serial_rows_are_the_parallel_ones(name: str) -> None:
+    # A grid (x, y, yaw) about home: neighbouring poses, so Laguerre's iteration starts from the
+    # last pose's smallest omega^2 (compiled_indices.tridiagonal_lowest); against all six by QL on
+    # the same M_x and K, 1e-15 measured, asserted 1e-12. The warm start restarts at every
+    # parallel block, so the serial path (300 poses) gives the parallel run's rows bit for bit.
+    pytest.importorskip("numba")
+    from parastiff.batch.kernels.compiled_modes import frequencies
+    from parastiff.modes.batch import compiled_inputs
+
+    mech = parastiff.load(name)
+    x, y, yaw = np.meshgrid(np.linspace(-0.02, 0.02, 10), np.linspace(-0.02, 0.02, 10), np.linspace(-0.05, 0.05, 7), indexing="ij")
+    poses = np.tile(mech.home_pose.as_vector(), (x.size, 1))
+    poses[:, 0] += x.ravel()
+    poses[:, 1] += y.ravel()
+    poses[:, 5] += yaw.ravel()
+    batch = mech.analyze_many(poses, np.zeros(6), stiffness=True)
+    assert (np.asarray(batch.status) == 0).all()
+    inputs = compiled_inputs(mech, poses, batch.stiffness_matrix)
+    lowest, _, singular = frequencies(inputs, len(poses), lowest_only=True)
+    every, _, _ = frequencies(inputs, len(poses))
+    assert not singular.any()
+    np.testing.assert_allclose(lowest[:, 0], every[:, 0], rtol=1e-12)
+    head, _, _ = frequencies((inputs[0][:300], inputs[1][:300], *inputs[2:]), 300, lowest_only=True)
+    np.testing.assert_array_equal(head[:, 0], lowest[:300, 0])
+
+
 def test_a_massless_platform_is_singular_in_both_batches() -> None:
     pytest.importorskip("numba")
     mech = weightless(parastiff.load("hexapod_6ups"))

@@ -289,8 +289,54 @@ def _laguerre_step(d, e, x):  # pragma: no cover - compiled
     return n / denominator if denominator != 0.0 else 0.0
 
 
+WARM_MARGIN = 0.02
+"""How far outside a neighbouring pose's extreme eigenvalue (relative) a warm start of Laguerre's iteration is tried
+(:func:`tridiagonal_extremes`); from a point checked outside the spectrum the iteration converges as from Gershgorin's bound."""
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _gershgorin_bounds(d, e):  # pragma: no cover - compiled
+    """Gershgorin's lower and upper bounds on the eigenvalues of the tridiagonal (``d``, squared off-diagonal ``e``)."""
+    n = d.shape[0]
+    low, high = np.inf, -np.inf
+    for i in range(n):
+        radius = (np.sqrt(e[i]) if i < n - 1 else 0.0) + (np.sqrt(e[i - 1]) if i > 0 else 0.0)
+        low = min(low, d[i] - radius)
+        high = max(high, d[i] + radius)
+    return low, high
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _outside_spectrum(d, e, x, below):  # pragma: no cover - compiled
+    """Whether x is below (``below``) or above every eigenvalue of the tridiagonal: Sturm's count of T - x I = L D L^T.
+
+    The pivots q_k = (d_k - x) - e_k-1 / q_k-1 are all positive exactly where x is below the
+    spectrum, all negative where above (Sylvester's law of inertia); a zero pivot counts as not.
+    """
+    sign = 1.0 if below else -1.0
+    q = d[0] - x
+    if not sign * q > 0.0:
+        return False
+    for k in range(1, d.shape[0]):
+        q = (d[k] - x) - e[k - 1] / q
+        if not sign * q > 0.0:
+            return False
+    return True
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _warm_start(d, e, bound, guess, below):  # pragma: no cover - compiled
+    """Where Laguerre's iteration starts: ``guess`` moved :data:`WARM_MARGIN` outwards where that is outside the spectrum, else Gershgorin's ``bound``."""
+    if not np.isfinite(guess):
+        return bound
+    x = guess - WARM_MARGIN * abs(guess) if below else guess + WARM_MARGIN * abs(guess)
+    if (x > bound if below else x < bound) and _outside_spectrum(d, e, x, below):
+        return x
+    return bound
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def tridiagonal_extremes(d, e):  # pragma: no cover - compiled
+def tridiagonal_extremes(d, e, low_guess=np.nan, high_guess=np.nan):  # pragma: no cover - compiled
     """The smallest and the largest eigenvalue of the tridiagonal (``d``, squared off-diagonal ``e``, as :func:`tridiagonalize` leaves them; read only).
 
     Returns (converged, smallest, largest). Laguerre's iteration on p(x) = det(T - x I) from
@@ -300,16 +346,18 @@ def tridiagonal_extremes(d, e):  # pragma: no cover - compiled
     below 4 eps of it; the two are interleaved (independent, so the processor overlaps them).
     The error is that of the recurrence, backward stable: ~eps |T|, as QL's. Not converged
     after :data:`LAGUERRE_STEPS` steps, or where a bound is beyond :data:`LAGUERRE_RANGE`.
+
+    ``low_guess``, ``high_guess`` (a neighbouring pose's extremes, NaN for none): a chain starts
+    :data:`WARM_MARGIN` outside its guess instead where Sturm's count finds that point outside
+    the spectrum (fewer steps where the guess is near: a close pair of eigenvalues slows the
+    iteration from afar). The result is the same root to within the stop's 4 eps.
     """
-    n = d.shape[0]
-    low, high = np.inf, -np.inf
-    for i in range(n):
-        radius = (np.sqrt(e[i]) if i < n - 1 else 0.0) + (np.sqrt(e[i - 1]) if i > 0 else 0.0)
-        low = min(low, d[i] - radius)
-        high = max(high, d[i] + radius)
+    low, high = _gershgorin_bounds(d, e)
     size = max(abs(low), abs(high))
     if not (1.0 / LAGUERRE_RANGE < size < LAGUERRE_RANGE):
         return False, np.nan, np.nan
+    low = _warm_start(d, e, low, low_guess, True)
+    high = _warm_start(d, e, high, high_guess, False)
     rising, falling = True, True
     for _ in range(LAGUERRE_STEPS):
         if rising:
@@ -329,6 +377,27 @@ def tridiagonal_extremes(d, e):  # pragma: no cover - compiled
         if not (rising or falling):
             return True, low, high
     return False, low, high
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def tridiagonal_lowest(d, e, guess=np.nan):  # pragma: no cover - compiled
+    """The smallest eigenvalue of the tridiagonal alone: :func:`tridiagonal_extremes`'s rising chain (``guess``: its ``low_guess``).
+
+    Returns (converged, smallest).
+    """
+    low, high = _gershgorin_bounds(d, e)
+    size = max(abs(low), abs(high))
+    if not (1.0 / LAGUERRE_RANGE < size < LAGUERRE_RANGE):
+        return False, np.nan
+    low = _warm_start(d, e, low, guess, True)
+    for _ in range(LAGUERRE_STEPS):
+        step = low - _laguerre_step(d, e, low)
+        if not step > low:
+            return True, low
+        if not step - low > 4.0 * EPS * abs(step):
+            return True, step
+        low = step
+    return False, low
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -407,7 +476,10 @@ def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
     lower = np.zeros((6, 6))
     column = np.empty(6)
     s = np.array([1.0, 1.0, 1.0, 1.0 / length, 1.0 / length, 1.0 / length])
+    low_guess, high_guess = np.nan, np.nan  # the last pose's extremes of S K S (a warm start)
     for p in range(start, stop):
+        if p % BLOCK == 0:  # the warm start restarts where a parallel block does: the serial path gives the same rows
+            low_guess, high_guess = np.nan, np.nan
         for c in range(STIFFNESS_COLUMNS):
             out[p, c] = np.nan
         finite = True
@@ -426,7 +498,8 @@ def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
             for j in range(6):
                 whole[i, j] = k[p, i, j] * s[i] * s[j]
         tridiagonalize(whole, eig6, work6)
-        converged, smallest, largest = tridiagonal_extremes(eig6, work6)
+        converged, smallest, largest = tridiagonal_extremes(eig6, work6, low_guess, high_guess)
+        low_guess, high_guess = (smallest, largest) if converged else (np.nan, np.nan)
         if converged and smallest > 0.0:  # positive definite: the extremes are the sizes'
             out[p, 8] = largest / smallest
         elif squared_ql(eig6, work6):

@@ -12,10 +12,14 @@ pose in scalar code:
   vector of J_B (c = 4: the generalised cross product of its rows), and M_B = h_vv - h_vy
   h_yv / h_yy, the idle freedom condensed where h_yy > 1e-12 tr(h) (the reference compares
   with h's largest eigenvalue: the two differ by at most c, far from any inertia);
+- a leg with a closed form (:mod:`parastiff.modes.axisymmetric_legs`) skips its chain:
+  M_B = m_t I + (m_s - m_t) u u^T + c w w^T, so G^T M_B G is m_t G^T G (summed over such legs
+  first) plus rank-one terms on the lines (u; b x u) and (w; b x w);
 - M_x = M_platform(R) + sum G_i^T M_B,i G_i (M_x = L L^T, Cholesky), a pose singular where
   the scaled M_x's eigenvalues spread beyond 1e12 (certainly not where tr(S M S) tr((S M S)^-1)
   < 1e12, which bounds their ratio; else by Householder and QL), and omega^2 the eigenvalues
-  of L^-1 K L^-T (Householder and QL; the smallest alone by Laguerre's iteration for f1).
+  of L^-1 K L^-T (Householder and QL; the smallest alone by Laguerre's iteration for f1,
+  started from the last pose's where Sturm's count finds that below the spectrum).
 
 Limits: the legs of :func:`parastiff.modes.batch.frequencies_many` with three or four
 joint-rate columns (every two-force leg of the built-in models); others take the numpy path.
@@ -26,7 +30,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from .compiled_indices import BLOCK, PARALLEL_FROM, squared_ql, tridiagonal_eigenvalues, tridiagonal_extremes, tridiagonalize
+from .compiled_indices import BLOCK, PARALLEL_FROM, squared_ql, tridiagonal_eigenvalues, tridiagonal_lowest, tridiagonalize
 from .numba_backend import launch_guard
 
 JOINT_COLUMNS = 21
@@ -255,28 +259,75 @@ def _reflected_mass(chains, massive, leg, joints, virtual, trig, stretch, tip, a
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _closed_reflected_mass(row, axis, length, stretch, out):  # pragma: no cover - compiled
-    """M_B (3 x 3) of a leg with a closed form (its ``row`` of :func:`parastiff.modes.axisymmetric_legs.closed_form_table`) into ``out``.
+def _add_line(total, weight, u0, u1, u2, bx, by, bz):  # pragma: no cover - compiled
+    """``total`` += weight l l^T, l = (u; b x u) the line of direction u through the platform point b (6 x 6, both triangles)."""
+    line = (u0, u1, u2, by * u2 - bz * u1, bz * u0 - bx * u2, bx * u1 - by * u0)
+    for i in range(6):
+        scaled = weight * line[i]
+        for j in range(6):
+            total[i, j] += scaled * line[j]
 
-    ``axis``: the unit leg direction u, ``length`` L [m], ``stretch`` L - L_home [m]:
-    m_s u u^T + m_t (I - u u^T), and for a Cardan joint + I_a (a1 . u)^2 / (L^2 |a1 x u|^4) (a1 x u)(a1 x u)^T.
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _add_closed_leg(row, axis, length, stretch, bx, by, bz, spread, total):  # pragma: no cover - compiled
+    """G^T M_B G of a leg with a closed form (its ``row`` of :func:`parastiff.modes.axisymmetric_legs.closed_form_table`), G = [I, -[b]x].
+
+    ``axis``: the unit leg direction u, ``length`` L [m], ``stretch`` L - L_home [m], (``bx``,
+    ``by``, ``bz``) = b the platform joint from the reference point [m]. With M_B = m_t I +
+    (m_s - m_t) u u^T + c w w^T (w = a1 x u, c = I_a (a1 . u)^2 / (L^2 |w|^4) for a Cardan
+    joint, else 0), G^T M_B G = m_t G^T G + (m_s - m_t) l_u l_u^T + c l_w l_w^T with l_v = (v; b x v):
+    the rank-one terms go into ``total``, m_t's sums (m_t, m_t b, m_t b b^T) into ``spread``
+    (10) for :func:`_add_spread`.
     """
     transverse = (row[2] + stretch * (row[3] + stretch * row[4])) / (length * length)
-    axial = row[1] - transverse
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = axial * axis[i] * axis[j]
-        out[i, i] += transverse
+    spread[0] += transverse
+    spread[1] += transverse * bx
+    spread[2] += transverse * by
+    spread[3] += transverse * bz
+    spread[4] += transverse * bx * bx
+    spread[5] += transverse * bx * by
+    spread[6] += transverse * bx * bz
+    spread[7] += transverse * by * by
+    spread[8] += transverse * by * bz
+    spread[9] += transverse * bz * bz
+    ux, uy, uz = axis[0], axis[1], axis[2]
+    _add_line(total, row[1] - transverse, ux, uy, uz, bx, by, bz)
     if row[5] != 0.0:
         a1x, a1y, a1z = row[6], row[7], row[8]
-        wx, wy, wz = a1y * axis[2] - a1z * axis[1], a1z * axis[0] - a1x * axis[2], a1x * axis[1] - a1y * axis[0]
-        along = a1x * axis[0] + a1y * axis[1] + a1z * axis[2]
+        wx, wy, wz = a1y * uz - a1z * uy, a1z * ux - a1x * uz, a1x * uy - a1y * ux
+        along = a1x * ux + a1y * uy + a1z * uz
         across = wx * wx + wy * wy + wz * wz
-        twist = row[5] * along * along / (length * length * across * across)
-        w = (wx, wy, wz)
-        for i in range(3):
-            for j in range(3):
-                out[i, j] += twist * w[i] * w[j]
+        _add_line(total, row[5] * along * along / (length * length * across * across), wx, wy, wz, bx, by, bz)
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _add_spread(spread, total):  # pragma: no cover - compiled
+    """``total`` += sum m_t G^T G = [[m I, -[h]x], [[h]x, tr(S) I - S]] from ``spread`` = (m, h = sum m_t b, S = sum m_t b b^T) of :func:`_add_closed_leg`."""
+    m, hx, hy, hz = spread[0], spread[1], spread[2], spread[3]
+    sxx, sxy, sxz, syy, syz, szz = spread[4], spread[5], spread[6], spread[7], spread[8], spread[9]
+    for i in range(3):
+        total[i, i] += m
+    total[0, 4] += hz
+    total[0, 5] -= hy
+    total[1, 3] -= hz
+    total[1, 5] += hx
+    total[2, 3] += hy
+    total[2, 4] -= hx
+    total[4, 0] += hz
+    total[5, 0] -= hy
+    total[3, 1] -= hz
+    total[5, 1] += hx
+    total[3, 2] += hy
+    total[4, 2] -= hx
+    total[3, 3] += syy + szz
+    total[4, 4] += sxx + szz
+    total[5, 5] += sxx + syy
+    total[3, 4] -= sxy
+    total[4, 3] -= sxy
+    total[3, 5] -= sxz
+    total[5, 3] -= sxz
+    total[4, 5] -= syz
+    total[5, 4] -= syz
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -287,12 +338,14 @@ def frequency_rows(
     """Rows ``start:stop``: M_x into ``masses``, omega^2 (ascending) into ``omega_squared``, True into ``singular`` where M_x is.
 
     ``lowest_only``: the smallest omega^2 alone, into the first column, by Laguerre's iteration
-    (:func:`.compiled_indices.tridiagonal_extremes`; all six by QL where it does not converge),
-    and no M_x into ``masses`` (it may hold no rows).
+    (:func:`.compiled_indices.tridiagonal_lowest`, warm-started from the last pose's within a
+    block; all six by QL where it does not converge), and no M_x into ``masses`` (it may hold no
+    rows).
     """
     n_limb = base_points.shape[0]
     r = np.empty((3, 3))
     m_b = np.empty((3, 3))
+    spread = np.empty(10)
     total = np.empty((6, 6))
     mass_x = np.empty((6, 6))
     scaled = np.empty((6, 6))
@@ -308,7 +361,10 @@ def frequency_rows(
     axis = np.empty(3)
     scratch = _scratch()
     s = np.array([1.0, 1.0, 1.0, 1.0 / length, 1.0 / length, 1.0 / length])
+    guess = np.nan  # the last pose's smallest omega^2 (Laguerre's warm start)
     for p in range(start, stop):
+        if p % BLOCK == 0:  # the warm start restarts where a parallel block does: the serial path gives the same rows
+            guess = np.nan
         roll, pitch, yaw = poses[p, 3], poses[p, 4], poses[p, 5]
         cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
         r[0, 0], r[0, 1], r[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
@@ -331,6 +387,7 @@ def frequency_rows(
                     for m in range(3):
                         value += r[i, k] * platform_second[k, m] * r[j, m]
                 total[3 + i, 3 + j] = value
+        spread[:] = 0.0  # sums of m_t, m_t b (3) and m_t b b^T (6) over the legs with a closed form
         for leg in range(n_limb):
             for i in range(3):
                 tip[i] = poses[p, i] + r[i, 0] * local_points[leg, 0] + r[i, 1] * local_points[leg, 1] + r[i, 2] * local_points[leg, 2]
@@ -339,12 +396,12 @@ def frequency_rows(
             for i in range(3):
                 axis[i] /= size
             stretch = size - home_lengths[leg]
-            if closed[leg, 0] > 0.5:
-                _closed_reflected_mass(closed[leg], axis, size, stretch, m_b)
-            else:
-                _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
-                _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
             bx, by, bz = tip[0] - poses[p, 0], tip[1] - poses[p, 1], tip[2] - poses[p, 2]
+            if closed[leg, 0] > 0.5:
+                _add_closed_leg(closed[leg], axis, size, stretch, bx, by, bz, spread, total)
+                continue
+            _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
+            _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
             skew = ((0.0, -bz, by), (bz, 0.0, -bx), (-by, bx, 0.0))
             for i in range(3):
                 for j in range(3):
@@ -359,6 +416,7 @@ def frequency_rows(
                     for k in range(3):
                         value += skew[i][k] * (m_b[k, 0] * skew[0][j] + m_b[k, 1] * skew[1][j] + m_b[k, 2] * skew[2][j])
                     total[3 + i, 3 + j] -= value
+        _add_spread(spread, total)
         for i in range(6):
             for j in range(6):
                 mass_x[i, j] = 0.5 * (total[i, j] + total[j, i])
@@ -407,11 +465,16 @@ def frequency_rows(
                     scaled[i, j] = mass_x[i, j] * s[i] * s[j]
             if not tridiagonal_eigenvalues(scaled, eig, work) or not eig[0] > INERTIA_TOLERANCE * eig[5]:
                 continue
+        for i in range(6):  # K_sym into scaled (free from here on)
+            for j in range(i + 1):
+                v = 0.5 * (stiffness[p, i, j] + stiffness[p, j, i])
+                scaled[i, j] = v
+                scaled[j, i] = v
         for i in range(6):  # A = L^-1 K_sym L^-T (L^-1 lower triangular; A symmetric: its lower triangle, mirrored)
             for j in range(6):
                 v = 0.0
                 for k in range(i + 1):
-                    v += inv_lower[i, k] * 0.5 * (stiffness[p, k, j] + stiffness[p, j, k])
+                    v += inv_lower[i, k] * scaled[k, j]
                 tmp[i, j] = v
         for i in range(6):
             for j in range(i + 1):
@@ -422,7 +485,8 @@ def frequency_rows(
                 a[j, i] = v
         tridiagonalize(a, eig, work)
         if lowest_only:
-            converged, lowest, _ = tridiagonal_extremes(eig, work)
+            converged, lowest = tridiagonal_lowest(eig, work, guess)
+            guess = lowest if converged else np.nan
             if converged:
                 singular[p] = False
                 omega_squared[p, 0] = lowest
