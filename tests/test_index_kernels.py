@@ -151,6 +151,39 @@ def test_a_warm_start_finds_the_same_extremes_and_falls_back_where_its_point_is_
             assert abs(lowest - reference[0]) <= 1e-14 * scale
 
 
+def test_the_reduction_in_lanes_is_the_scalar_one_bit_for_bit_and_flags_a_zero_row():
+    # The same IEEE operations in the same order, no fast-math: every lane's d and e equal the
+    # scalar reduction's exactly, whatever the SIMD width; a lane whose row to reduce is zero
+    # (an exact zero coupling, two diagonal blocks) is flagged for the scalar code, which skips it.
+    from parastiff.batch.kernels.compiled_indices import BLOCK
+    from parastiff.batch.kernels.compiled_lanes import LANES, lane_workspace, tridiagonalize_lanes
+
+    assert BLOCK % LANES == 0  # a parallel block is whole groups of lanes: serial and parallel rows group alike
+
+    rng = np.random.default_rng(5)
+    lanes, d_lanes, e_lanes, *work, degenerate = lane_workspace()
+    d, e = np.empty(6), np.empty(6)
+    flagged = 0
+    for trial in range(40):
+        batch = rng.normal(size=(LANES, 6, 6)) * 10 ** rng.uniform(-3, 6, (LANES, 1, 1))
+        batch = batch + batch.transpose(0, 2, 1)
+        if trial % 4 == 0:
+            batch[trial % LANES, 5, :5] = batch[trial % LANES, :5, 5] = 0.0  # the last row reduces nothing
+        if trial % 4 == 1:
+            batch[trial % LANES, 3:, :3] = batch[trial % LANES, :3, 3:] = 0.0  # two 3 x 3 blocks: row 3 comes to its turn zero
+        lanes[:] = batch.transpose(1, 2, 0)
+        tridiagonalize_lanes(lanes, d_lanes, e_lanes, *work, degenerate)
+        for lane in range(LANES):
+            tridiagonalize(batch[lane].copy(), d, e)
+            zero_row = trial % 4 in (0, 1) and lane == trial % LANES
+            assert degenerate[lane] == zero_row
+            flagged += int(degenerate[lane])
+            if not zero_row:
+                np.testing.assert_array_equal(d_lanes[:, lane], d)
+                np.testing.assert_array_equal(e_lanes[:, lane], e)
+    assert flagged == 20
+
+
 def test_the_extremes_refuse_entries_beyond_their_range():
     d, e = np.array([1e45, 2e45, 3e45]), np.array([1e88, 1e88, 0.0])
     converged, _, _ = tridiagonal_extremes(d, e)

@@ -178,8 +178,8 @@ def _axis_basis(group: Matrix, mass: Matrix) -> Matrix:
 
 def frequencies_hz(omega_squared: Matrix) -> Matrix:
     """F = sqrt(omega^2) / (2 pi) [Hz]; NaN where omega^2 < 0 (an unstable load)."""
-    with np.errstate(invalid="ignore"):
-        return np.where(omega_squared >= 0.0, np.sqrt(np.abs(omega_squared)), np.nan) / (2.0 * np.pi)
+    with np.errstate(invalid="ignore"):  # the square root of a negative number is NaN; + 0.0 turns -0.0 into 0.0
+        return np.sqrt(np.add(omega_squared, 0.0)) / (2.0 * np.pi)
 
 
 def effective_masses(shapes: Matrix, mass: Matrix) -> Matrix:

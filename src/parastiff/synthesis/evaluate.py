@@ -108,6 +108,18 @@ class Memo:
 
     values: dict[str, Array] = field(default_factory=dict)
     shared: dict[str, object] = field(default_factory=dict)
+    load: MapLoad | None = None
+    """What every index of the evaluation is evaluated under (made by the first, :func:`map_load`)."""
+
+
+def map_load(candidate: Candidate, spec: DesignSpec, memo: Memo | None) -> MapLoad:
+    """The spec's wrench, payload, band and damping on the candidate's relaxed record, sharing ``memo``'s results; one per memo and record."""
+    if memo is not None and memo.load is not None and memo.load.geometry is candidate.relaxed:
+        return memo.load
+    load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed, None if memo is None else memo.shared, spec.band, spec.damping)
+    if memo is not None:
+        memo.load = load
+    return load
 
 
 def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpec, memo: Memo | None = None) -> Array:
@@ -118,8 +130,7 @@ def index_values(candidate: Candidate, index: str, poses: Array, spec: DesignSpe
     if memo is not None and index in memo.values:
         return memo.values[index]
     assert candidate.mechanism is not None
-    load = MapLoad(spec.wrench, None, spec.payload, candidate.relaxed, None if memo is None else memo.shared, spec.band, spec.damping)
-    values, _ = MAP_INDICES[index].evaluate(candidate.mechanism, poses, load)
+    values, _ = MAP_INDICES[index].evaluate(candidate.mechanism, poses, map_load(candidate, spec, memo))
     values = np.asarray(values, dtype=np.float64)
     out = values[:, None] if values.ndim == 1 else values
     if memo is not None:
@@ -164,7 +175,7 @@ def evaluate(candidate: Candidate, spec: DesignSpec, objective_scale: float = 1.
     _cone_margins(candidate, poses, spec, bounds, margins, memo)
     blocks = None
     if name in EIGENVALUE_BLOCKS:
-        k, _ = stiffness_stack(candidate.relaxed, poses, MapLoad(spec.wrench, None, spec.payload, candidate.relaxed, memo.shared))
+        k, _ = stiffness_stack(candidate.relaxed, poses, map_load(candidate, spec, memo))
         part = EIGENVALUE_BLOCKS[name]
         blocks = k[:, part, part]
     return Evaluation(

@@ -19,6 +19,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from .compiled_lanes import LANES, lane_workspace, reduce_lanes, take_lane
 from .numba_backend import launch_guard
 
 STIFFNESS_COLUMNS = 15
@@ -289,9 +290,13 @@ def _laguerre_step(d, e, x):  # pragma: no cover - compiled
     return n / denominator if denominator != 0.0 else 0.0
 
 
-WARM_MARGIN = 0.02
+WARM_MARGIN = 1e-3
 """How far outside a neighbouring pose's extreme eigenvalue (relative) a warm start of Laguerre's iteration is tried
-(:func:`tridiagonal_extremes`); from a point checked outside the spectrum the iteration converges as from Gershgorin's bound."""
+(:func:`tridiagonal_extremes`); from a point checked outside the spectrum the iteration converges as from Gershgorin's bound.
+On a design's workspace grid (1000 poses, steps of 4 mm and 0.01 rad) f1's omega^2 moves by 1.5e-4 of itself from a
+pose to the next (median; 2.6e-4 at the 90th percentile): from Gershgorin's bound 7.8 steps on average, from 2e-2
+out 4.2, from 1e-3 out 3.1 (95 % of the poses; where omega^2 moved more, as where the grid's rows jump, Sturm's
+count sends the chain back to Gershgorin's bound)."""
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -477,40 +482,58 @@ def stiffness_rows(k, length, out, start, stop):  # pragma: no cover - compiled
     column = np.empty(6)
     s = np.array([1.0, 1.0, 1.0, 1.0 / length, 1.0 / length, 1.0 / length])
     low_guess, high_guess = np.nan, np.nan  # the last pose's extremes of S K S (a warm start)
-    for p in range(start, stop):
-        if p % BLOCK == 0:  # the warm start restarts where a parallel block does: the serial path gives the same rows
-            low_guess, high_guess = np.nan, np.nan
-        for c in range(STIFFNESS_COLUMNS):
-            out[p, c] = np.nan
-        finite = True
-        for i in range(6):
-            for j in range(6):
-                if not np.isfinite(k[p, i, j]):
-                    finite = False
-        if not finite:
-            continue
-        block_eigenvalues(k[p], eig_blocks)
-        for i in range(6):
-            out[p, i] = eig_blocks[i]
-        out[p, 6] = eig_blocks[2] / eig_blocks[0]
-        out[p, 7] = eig_blocks[5] / eig_blocks[3]
-        for i in range(6):
-            for j in range(6):
-                whole[i, j] = k[p, i, j] * s[i] * s[j]
-        tridiagonalize(whole, eig6, work6)
-        converged, smallest, largest = tridiagonal_extremes(eig6, work6, low_guess, high_guess)
-        low_guess, high_guess = (smallest, largest) if converged else (np.nan, np.nan)
-        if converged and smallest > 0.0:  # positive definite: the extremes are the sizes'
-            out[p, 8] = largest / smallest
-        elif squared_ql(eig6, work6):
-            largest, smallest = 0.0, np.inf
+    reduction = lane_workspace()  # eight poses' matrices, reduced together
+    matrices = reduction[0]
+    ready = np.zeros(LANES, dtype=np.bool_)
+    for group in range(start, stop, LANES):  # S K S of LANES poses, reduced together, then each pose's extremes
+        count = min(LANES, stop - group)
+        for lane in range(LANES):
+            ready[lane] = False
+        for lane in range(count):
+            p = group + lane
+            for c in range(STIFFNESS_COLUMNS):
+                out[p, c] = np.nan
+            finite = True
             for i in range(6):
-                largest = max(largest, abs(eig6[i]))
-                smallest = min(smallest, abs(eig6[i]))
-            out[p, 8] = largest / smallest
-        if inverse_diagonal_cholesky(k[p], lower, column, diag) or inverse_diagonal(k[p], work, diag):
+                for j in range(6):
+                    if not np.isfinite(k[p, i, j]):
+                        finite = False
+            if not finite:
+                continue
+            block_eigenvalues(k[p], eig_blocks)
             for i in range(6):
-                out[p, 9 + i] = 1.0 / diag[i]
+                out[p, i] = eig_blocks[i]
+            out[p, 6] = eig_blocks[2] / eig_blocks[0]
+            out[p, 7] = eig_blocks[5] / eig_blocks[3]
+            for i in range(6):
+                for j in range(6):
+                    matrices[i, j, lane] = k[p, i, j] * s[i] * s[j]
+            ready[lane] = True
+            if inverse_diagonal_cholesky(k[p], lower, column, diag) or inverse_diagonal(k[p], work, diag):
+                for i in range(6):
+                    out[p, 9 + i] = 1.0 / diag[i]
+        reduce_lanes(reduction, ready)
+        for lane in range(count):
+            p = group + lane
+            if p % BLOCK == 0:  # the warm start restarts where a parallel block does: the serial path gives the same rows
+                low_guess, high_guess = np.nan, np.nan
+            if not ready[lane]:
+                continue
+            if not take_lane(reduction, lane, eig6, work6):  # a zero row: the scalar reduction, which skips it
+                for i in range(6):
+                    for j in range(6):
+                        whole[i, j] = k[p, i, j] * s[i] * s[j]
+                tridiagonalize(whole, eig6, work6)
+            converged, smallest, largest = tridiagonal_extremes(eig6, work6, low_guess, high_guess)
+            low_guess, high_guess = (smallest, largest) if converged else (np.nan, np.nan)
+            if converged and smallest > 0.0:  # positive definite: the extremes are the sizes'
+                out[p, 8] = largest / smallest
+            elif squared_ql(eig6, work6):
+                largest, smallest = 0.0, np.inf
+                for i in range(6):
+                    largest = max(largest, abs(eig6[i]))
+                    smallest = min(smallest, abs(eig6[i]))
+                out[p, 8] = largest / smallest
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

@@ -31,6 +31,7 @@ import numba
 import numpy as np
 
 from .compiled_indices import BLOCK, PARALLEL_FROM, squared_ql, tridiagonal_eigenvalues, tridiagonal_lowest, tridiagonalize
+from .compiled_lanes import LANES, lane_workspace, reduce_lanes, take_lane
 from .numba_backend import launch_guard
 
 JOINT_COLUMNS = 21
@@ -362,140 +363,163 @@ def frequency_rows(
     scratch = _scratch()
     s = np.array([1.0, 1.0, 1.0, 1.0 / length, 1.0 / length, 1.0 / length])
     guess = np.nan  # the last pose's smallest omega^2 (Laguerre's warm start)
-    for p in range(start, stop):
-        if p % BLOCK == 0:  # the warm start restarts where a parallel block does: the serial path gives the same rows
-            guess = np.nan
-        roll, pitch, yaw = poses[p, 3], poses[p, 4], poses[p, 5]
-        cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
-        r[0, 0], r[0, 1], r[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
-        r[1, 0], r[1, 1], r[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
-        r[2, 0], r[2, 1], r[2, 2] = -sp, cp * sr, cp * cr
-        hx = r[0, 0] * platform_first[0] + r[0, 1] * platform_first[1] + r[0, 2] * platform_first[2]
-        hy = r[1, 0] * platform_first[0] + r[1, 1] * platform_first[1] + r[1, 2] * platform_first[2]
-        hz = r[2, 0] * platform_first[0] + r[2, 1] * platform_first[1] + r[2, 2] * platform_first[2]
-        for i in range(6):
-            for j in range(6):
-                total[i, j] = 0.0
-        for i in range(3):
-            total[i, i] = platform_mass
-        total[0, 4], total[0, 5], total[1, 3], total[1, 5], total[2, 3], total[2, 4] = hz, -hy, -hz, hx, hy, -hx  # -[h]x
-        total[4, 0], total[5, 0], total[3, 1], total[5, 1], total[3, 2], total[4, 2] = hz, -hy, -hz, hx, hy, -hx  # [h]x
-        for i in range(3):
-            for j in range(3):
-                value = 0.0
-                for k in range(3):
-                    for m in range(3):
-                        value += r[i, k] * platform_second[k, m] * r[j, m]
-                total[3 + i, 3 + j] = value
-        spread[:] = 0.0  # sums of m_t, m_t b (3) and m_t b b^T (6) over the legs with a closed form
-        for leg in range(n_limb):
+    reduction = lane_workspace()  # eight poses' matrices, reduced together
+    matrices = reduction[0]
+    saved = np.empty((LANES, 6, 6))  # each lane's A, for a lane the lanes' reduction leaves to the scalar one
+    ready = np.zeros(LANES, dtype=np.bool_)
+    for group in range(start, stop, LANES):  # A of LANES poses, reduced together, then each pose's eigenvalues
+        count = min(LANES, stop - group)
+        for lane in range(LANES):
+            ready[lane] = False
+        for lane in range(count):
+            p = group + lane
+            roll, pitch, yaw = poses[p, 3], poses[p, 4], poses[p, 5]
+            cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
+            r[0, 0], r[0, 1], r[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
+            r[1, 0], r[1, 1], r[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
+            r[2, 0], r[2, 1], r[2, 2] = -sp, cp * sr, cp * cr
+            hx = r[0, 0] * platform_first[0] + r[0, 1] * platform_first[1] + r[0, 2] * platform_first[2]
+            hy = r[1, 0] * platform_first[0] + r[1, 1] * platform_first[1] + r[1, 2] * platform_first[2]
+            hz = r[2, 0] * platform_first[0] + r[2, 1] * platform_first[1] + r[2, 2] * platform_first[2]
+            for i in range(6):
+                for j in range(6):
+                    total[i, j] = 0.0
             for i in range(3):
-                tip[i] = poses[p, i] + r[i, 0] * local_points[leg, 0] + r[i, 1] * local_points[leg, 1] + r[i, 2] * local_points[leg, 2]
-                axis[i] = tip[i] - base_points[leg, i]
-            size = np.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2])
-            for i in range(3):
-                axis[i] /= size
-            stretch = size - home_lengths[leg]
-            bx, by, bz = tip[0] - poses[p, 0], tip[1] - poses[p, 1], tip[2] - poses[p, 2]
-            if closed[leg, 0] > 0.5:
-                _add_closed_leg(closed[leg], axis, size, stretch, bx, by, bz, spread, total)
-                continue
-            _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
-            _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
-            skew = ((0.0, -bz, by), (bz, 0.0, -bx), (-by, bx, 0.0))
-            for i in range(3):
-                for j in range(3):
-                    mb_skew = m_b[i, 0] * skew[0][j] + m_b[i, 1] * skew[1][j] + m_b[i, 2] * skew[2][j]  # M_B [b]x
-                    skew_mb = skew[i][0] * m_b[0, j] + skew[i][1] * m_b[1, j] + skew[i][2] * m_b[2, j]  # [b]x M_B
-                    total[i, j] += m_b[i, j]
-                    total[i, 3 + j] -= mb_skew
-                    total[3 + i, j] += skew_mb
+                total[i, i] = platform_mass
+            total[0, 4], total[0, 5], total[1, 3], total[1, 5], total[2, 3], total[2, 4] = hz, -hy, -hz, hx, hy, -hx  # -[h]x
+            total[4, 0], total[5, 0], total[3, 1], total[5, 1], total[3, 2], total[4, 2] = hz, -hy, -hz, hx, hy, -hx  # [h]x
             for i in range(3):
                 for j in range(3):
                     value = 0.0
                     for k in range(3):
-                        value += skew[i][k] * (m_b[k, 0] * skew[0][j] + m_b[k, 1] * skew[1][j] + m_b[k, 2] * skew[2][j])
-                    total[3 + i, 3 + j] -= value
-        _add_spread(spread, total)
-        for i in range(6):
-            for j in range(6):
-                mass_x[i, j] = 0.5 * (total[i, j] + total[j, i])
-        if not lowest_only:
+                        for m in range(3):
+                            value += r[i, k] * platform_second[k, m] * r[j, m]
+                    total[3 + i, 3 + j] = value
+            spread[:] = 0.0  # sums of m_t, m_t b (3) and m_t b b^T (6) over the legs with a closed form
+            for leg in range(n_limb):
+                for i in range(3):
+                    tip[i] = poses[p, i] + r[i, 0] * local_points[leg, 0] + r[i, 1] * local_points[leg, 1] + r[i, 2] * local_points[leg, 2]
+                    axis[i] = tip[i] - base_points[leg, i]
+                size = np.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2])
+                for i in range(3):
+                    axis[i] /= size
+                stretch = size - home_lengths[leg]
+                bx, by, bz = tip[0] - poses[p, 0], tip[1] - poses[p, 1], tip[2] - poses[p, 2]
+                if closed[leg, 0] > 0.5:
+                    _add_closed_leg(closed[leg], axis, size, stretch, bx, by, bz, spread, total)
+                    continue
+                _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
+                _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
+                skew = ((0.0, -bz, by), (bz, 0.0, -bx), (-by, bx, 0.0))
+                for i in range(3):
+                    for j in range(3):
+                        mb_skew = m_b[i, 0] * skew[0][j] + m_b[i, 1] * skew[1][j] + m_b[i, 2] * skew[2][j]  # M_B [b]x
+                        skew_mb = skew[i][0] * m_b[0, j] + skew[i][1] * m_b[1, j] + skew[i][2] * m_b[2, j]  # [b]x M_B
+                        total[i, j] += m_b[i, j]
+                        total[i, 3 + j] -= mb_skew
+                        total[3 + i, j] += skew_mb
+                for i in range(3):
+                    for j in range(3):
+                        value = 0.0
+                        for k in range(3):
+                            value += skew[i][k] * (m_b[k, 0] * skew[0][j] + m_b[k, 1] * skew[1][j] + m_b[k, 2] * skew[2][j])
+                        total[3 + i, 3 + j] -= value
+            _add_spread(spread, total)
             for i in range(6):
                 for j in range(6):
-                    masses[p, i, j] = mass_x[i, j]
-        singular[p] = True
-        positive = True  # Cholesky M = L L^T (a failure: M is not positive definite, so singular)
-        for j in range(6):
-            d = mass_x[j, j]
-            for k in range(j):
-                d -= lower[j, k] * lower[j, k]
-            if not d > 0.0:
-                positive = False
-                break
-            lower[j, j] = np.sqrt(d)
-            for i in range(j + 1, 6):
-                v = mass_x[i, j]
+                    mass_x[i, j] = 0.5 * (total[i, j] + total[j, i])
+            if not lowest_only:
+                for i in range(6):
+                    for j in range(6):
+                        masses[p, i, j] = mass_x[i, j]
+            singular[p] = True
+            positive = True  # Cholesky M = L L^T (a failure: M is not positive definite, so singular)
+            for j in range(6):
+                d = mass_x[j, j]
                 for k in range(j):
-                    v -= lower[i, k] * lower[j, k]
-                lower[i, j] = v / lower[j, j]
-        if not positive:
-            continue
-        for j in range(6):  # L^-1 by forward substitution
+                    d -= lower[j, k] * lower[j, k]
+                if not d > 0.0:
+                    positive = False
+                    break
+                lower[j, j] = np.sqrt(d)
+                for i in range(j + 1, 6):
+                    v = mass_x[i, j]
+                    for k in range(j):
+                        v -= lower[i, k] * lower[j, k]
+                    lower[i, j] = v / lower[j, j]
+            if not positive:
+                continue
+            for j in range(6):  # L^-1 by forward substitution
+                for i in range(6):
+                    inv_lower[i, j] = 0.0
+                inv_lower[j, j] = 1.0 / lower[j, j]
+                for i in range(j + 1, 6):
+                    v = 0.0
+                    for k in range(j, i):
+                        v -= lower[i, k] * inv_lower[k, j]
+                    inv_lower[i, j] = v / lower[i, i]
+            # regular where the scaled M's eigenvalues spread less than 1e12: certain where
+            # 1 / tr((S M S)^-1) <= lambda_min and lambda_max <= tr(S M S) already keep it, else decided by the eigenvalues
+            trace, inverse_trace = 0.0, 0.0
             for i in range(6):
-                inv_lower[i, j] = 0.0
-            inv_lower[j, j] = 1.0 / lower[j, j]
-            for i in range(j + 1, 6):
-                v = 0.0
-                for k in range(j, i):
-                    v -= lower[i, k] * inv_lower[k, j]
-                inv_lower[i, j] = v / lower[i, i]
-        # regular where the scaled M's eigenvalues spread less than 1e12: certain where
-        # 1 / tr((S M S)^-1) <= lambda_min and lambda_max <= tr(S M S) already keep it, else decided by the eigenvalues
-        trace, inverse_trace = 0.0, 0.0
-        for i in range(6):
-            trace += mass_x[i, i] * s[i] * s[i]
-            column = 0.0
-            for row in range(i, 6):
-                column += inv_lower[row, i] * inv_lower[row, i]  # (M^-1)_ii = sum_r (L^-1)_ri^2
-            inverse_trace += column / (s[i] * s[i])
-        if not 1.0 > INERTIA_TOLERANCE * trace * inverse_trace:
+                trace += mass_x[i, i] * s[i] * s[i]
+                column = 0.0
+                for row in range(i, 6):
+                    column += inv_lower[row, i] * inv_lower[row, i]  # (M^-1)_ii = sum_r (L^-1)_ri^2
+                inverse_trace += column / (s[i] * s[i])
+            if not 1.0 > INERTIA_TOLERANCE * trace * inverse_trace:
+                for i in range(6):
+                    for j in range(6):
+                        scaled[i, j] = mass_x[i, j] * s[i] * s[j]
+                if not tridiagonal_eigenvalues(scaled, eig, work) or not eig[0] > INERTIA_TOLERANCE * eig[5]:
+                    continue
+            for i in range(6):  # K_sym into scaled (free from here on)
+                for j in range(i + 1):
+                    v = 0.5 * (stiffness[p, i, j] + stiffness[p, j, i])
+                    scaled[i, j] = v
+                    scaled[j, i] = v
+            for i in range(6):  # A = L^-1 K_sym L^-T (L^-1 lower triangular; A symmetric: its lower triangle, mirrored)
+                for j in range(6):
+                    v = 0.0
+                    for k in range(i + 1):
+                        v += inv_lower[i, k] * scaled[k, j]
+                    tmp[i, j] = v
+            for i in range(6):
+                for j in range(i + 1):
+                    v = 0.0
+                    for k in range(j + 1):
+                        v += tmp[i, k] * inv_lower[j, k]
+                    a[i, j] = v
+                    a[j, i] = v
             for i in range(6):
                 for j in range(6):
-                    scaled[i, j] = mass_x[i, j] * s[i] * s[j]
-            if not tridiagonal_eigenvalues(scaled, eig, work) or not eig[0] > INERTIA_TOLERANCE * eig[5]:
+                    matrices[i, j, lane] = a[i, j]
+                    saved[lane, i, j] = a[i, j]
+            ready[lane] = True
+        reduce_lanes(reduction, ready)
+        for lane in range(count):
+            p = group + lane
+            if p % BLOCK == 0:  # the warm start restarts where a parallel block does: the serial path gives the same rows
+                guess = np.nan
+            if not ready[lane]:
                 continue
-        for i in range(6):  # K_sym into scaled (free from here on)
-            for j in range(i + 1):
-                v = 0.5 * (stiffness[p, i, j] + stiffness[p, j, i])
-                scaled[i, j] = v
-                scaled[j, i] = v
-        for i in range(6):  # A = L^-1 K_sym L^-T (L^-1 lower triangular; A symmetric: its lower triangle, mirrored)
-            for j in range(6):
-                v = 0.0
-                for k in range(i + 1):
-                    v += inv_lower[i, k] * scaled[k, j]
-                tmp[i, j] = v
-        for i in range(6):
-            for j in range(i + 1):
-                v = 0.0
-                for k in range(j + 1):
-                    v += tmp[i, k] * inv_lower[j, k]
-                a[i, j] = v
-                a[j, i] = v
-        tridiagonalize(a, eig, work)
-        if lowest_only:
-            converged, lowest = tridiagonal_lowest(eig, work, guess)
-            guess = lowest if converged else np.nan
-            if converged:
-                singular[p] = False
-                omega_squared[p, 0] = lowest
+            if not take_lane(reduction, lane, eig, work):  # a zero row: the scalar reduction, which skips it
+                for i in range(6):
+                    for j in range(6):
+                        a[i, j] = saved[lane, i, j]
+                tridiagonalize(a, eig, work)
+            if lowest_only:
+                converged, lowest = tridiagonal_lowest(eig, work, guess)
+                guess = lowest if converged else np.nan
+                if converged:
+                    singular[p] = False
+                    omega_squared[p, 0] = lowest
+                    continue
+            if not squared_ql(eig, work):
                 continue
-        if not squared_ql(eig, work):
-            continue
-        singular[p] = False
-        for i in range(6):
-            omega_squared[p, i] = eig[i]
+            singular[p] = False
+            for i in range(6):
+                omega_squared[p, i] = eig[i]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

@@ -236,9 +236,16 @@ def offset_leg_table(geometry: Any) -> np.ndarray:
 
 
 def in_kernel_joint_ranges(geometry: Any) -> bool:
-    """Whether the compiled kernels check the joint ranges themselves (ranges whose limits compare through sin and tan)."""
-    ranges = geometry.joint_ranges
-    return ranges is not None and (not ranges.angles or algebraic(ranges))
+    """Whether the compiled kernels check the joint ranges themselves (ranges whose limits compare through sin and tan); kept per record."""
+    known = _IN_KERNEL.get(geometry)
+    if known is None:
+        ranges = geometry.joint_ranges
+        known = _IN_KERNEL[geometry] = ranges is not None and (not ranges.angles or algebraic(ranges))
+    return known
+
+
+_IN_KERNEL: weakref.WeakKeyDictionary[Any, bool] = weakref.WeakKeyDictionary()
+""":func:`in_kernel_joint_ranges` of each record (a record is frozen; keyed by identity, as :data:`_TABLES`)."""
 
 
 def kernel_joint_ranges(geometry: Any) -> tuple[np.ndarray, int]:
