@@ -184,6 +184,30 @@ def test_the_reduction_in_lanes_is_the_scalar_one_bit_for_bit_and_flags_a_zero_r
     assert flagged == 20
 
 
+def test_the_compiled_arc_cosine_is_the_c_librarys_to_one_ulp():
+    # fdlibm's rational approximation in its three ranges (primitives.arccos, the joint angles of
+    # the legs' table) against numpy's arccos: at most 1 ulp apart (its own bound without fdlibm's
+    # split square root; 1 ulp measured), dense near 1 where a joint's small deflections are, and
+    # the ends and the ranges' borders exact or within that ulp.
+    import numba
+
+    from parastiff.batch.kernels.primitives import arccos
+
+    @numba.njit(cache=False)
+    def every(x, out):
+        for i in range(x.size):
+            out[i] = arccos(x[i])
+
+    rng = np.random.default_rng(8)
+    x = np.concatenate([rng.uniform(-1.0, 1.0, 100_000), 1.0 - 10 ** rng.uniform(-16, -1, 100_000), [-1.0, -0.5, 0.0, 0.5, 1.0]])
+    x = np.concatenate([x, np.nextafter(0.5, 1.0) * np.array([1.0, -1.0]), np.nextafter(0.5, 0.0) * np.array([1.0, -1.0])])
+    ours = np.empty_like(x)
+    every(x, ours)
+    reference = np.arccos(x)
+    assert np.all(np.abs(ours - reference) <= np.spacing(reference))
+    assert ours[x == 1.0][0] == 0.0 and ours[x == -1.0][0] == np.pi
+
+
 def test_the_extremes_refuse_entries_beyond_their_range():
     d, e = np.array([1e45, 2e45, 3e45]), np.array([1e88, 1e88, 0.0])
     converged, _, _ = tridiagonal_extremes(d, e)

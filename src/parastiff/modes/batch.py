@@ -348,7 +348,7 @@ def first_frequencies_of_batch(
     """f1 [Hz] (N; NaN where the status is not ok) and the N statuses of :func:`frequencies_of_batch`, f1 alone.
 
     Compiled, the smallest omega^2 comes by Laguerre's iteration instead of all six by QL
-    (:func:`parastiff.batch.kernels.compiled_indices.tridiagonal_extremes`; the two agree to
+    (:func:`parastiff.batch.kernels.compiled_indices.tridiagonal_lowest`; the two agree to
     rounding: tests); the numpy path is :func:`frequencies_of_batch`'s.
     """
     inertia = mech.batch_inertia
@@ -359,7 +359,12 @@ def first_frequencies_of_batch(
         return np.asarray(result.frequencies[:, 0]), np.asarray(result.status)
     from ..batch.kernels.compiled_modes import frequencies
 
-    good = np.flatnonzero(status == OK)
+    reachable = status == OK
+    if reachable.all() and reachable.size:  # the common case: no rows to pick out and scatter back
+        omega_squared, _, singular = frequencies(compiled_inputs(mech, stiff.poses, stiffness, payload), len(status), True)
+        status[singular] = SINGULAR
+        return frequencies_hz(omega_squared[:, 0]), status  # NaN where singular
+    good = np.flatnonzero(reachable)
     first = np.full(len(status), np.nan)
     if good.size:
         inputs = _reachable_inputs(mech, stiff.poses, stiffness, good, len(status), payload)

@@ -55,7 +55,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from ..errors import InvalidInputError
+from ..batch.analyze import analyze_many
+from ..batch.kernels import numba_backend
+from ..batch.kernels.rotations import rpy_matrices
+from ..batch.kernels.status import UNREACHABLE
+from ..errors import InvalidInputError, ParastiffError
 
 if TYPE_CHECKING:
     from ..batch import BatchGeometry
@@ -111,8 +115,6 @@ def _record(mech: Mechanism, load: MapLoad) -> BatchGeometry:
 
 
 def _vwi(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-    from ..batch import analyze_many
-
     res = analyze_many(_record(mech, load), poses, load.wrench)
     return np.asarray(res.vwi), np.asarray(res.status)
 
@@ -129,8 +131,6 @@ def _stiffness_index(columns: slice | int) -> Callable[[Mechanism, Array, MapLoa
 
 def stiffness_stack(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
     """K of every pose (N x 6 x 6 [SI], NaN where the batch gives none) and the statuses, once per ``load.shared``."""
-    from ..batch import analyze_many
-
     key = "stiffness"
     if load.shared is not None and key in load.shared:
         return load.shared[key]  # type: ignore[return-value]
@@ -158,8 +158,6 @@ def stiffness_table(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple
     Compiled (:func:`parastiff.batch.kernels.compiled_indices.stiffness_table`) when numba
     is installed, else :func:`stiffness_table_numpy`; the two agree to rounding (tests).
     """
-    from ..batch.kernels import numba_backend
-
     key = "stiffness_table"
     if load.shared is not None and key in load.shared:
         return load.shared[key]  # type: ignore[return-value]
@@ -197,8 +195,6 @@ def stiffness_table_numpy(k: Array, length: float) -> Array:
 
 def leg_lines(record: BatchGeometry, poses: Array) -> tuple[Array, Array]:
     """A_i (N x n x 3) and B_i = p + R b_i (N x n x 3) [m] of every pose (URDF roll-pitch-yaw)."""
-    from ..batch.kernels.rotations import rpy_matrices
-
     rotations = rpy_matrices(np.ascontiguousarray(poses[:, 3:]))
     tips = np.einsum("nij,kj->nki", rotations, record.platform_points) + poses[:, None, :3]
     return np.broadcast_to(record.base_points, tips.shape), tips
@@ -239,8 +235,6 @@ def leg_table(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array
     Compiled (:func:`parastiff.batch.kernels.compiled_indices.leg_table`) when numba is
     installed, else :func:`leg_table_numpy`; the two agree to rounding (tests).
     """
-    from ..batch.kernels import numba_backend
-
     key = "legs"
     if load.shared is not None and key in load.shared:
         return load.shared[key]  # type: ignore[return-value]
@@ -265,8 +259,6 @@ def leg_table(record: BatchGeometry, poses: Array, load: MapLoad) -> tuple[Array
 
 def leg_table_numpy(record: BatchGeometry, poses: Array, pairs: NDArray[np.intp]) -> tuple[Array, Array, Array]:
     """:func:`leg_table` in numpy (the reference)."""
-    from ..batch.kernels.rotations import rpy_matrices
-
     base, tips = leg_lines(record, poses)
     lengths = np.linalg.norm(tips - base, axis=2)
     home_base, home_tips = leg_lines(record, record.home_pose[None, :])
@@ -332,8 +324,6 @@ def _safety_factor(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array,
 
 
 def _stiffness_change(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Array, NDArray[np.int8]]:
-    from ..batch import analyze_many
-
     loaded = _loaded(mech, poses, load)
     elastic = analyze_many(mech, np.asarray(loaded.poses), load.wrench, stiffness=True, solve=())
     scale = np.array([1.0, 1.0, 1.0, *([mech.characteristic_length] * 3)])
@@ -356,9 +346,6 @@ def _first_frequency(mech: Mechanism, poses: Array, load: MapLoad) -> tuple[Arra
     does not take (flexure joints, general legs) pose by pose with
     :meth:`~parastiff.Configuration.modes` (~20 ms a pose), NaN where a pose is refused.
     """
-    from ..batch import analyze_many
-    from ..batch.kernels.status import UNREACHABLE
-    from ..errors import ParastiffError
     from ..modes.batch import first_frequencies_of_batch
 
     batch = None if load.shared is None else load.shared.get("batch")

@@ -21,6 +21,7 @@ import numpy as np
 
 from .compiled_lanes import LANES, lane_workspace, reduce_lanes, take_lane
 from .numba_backend import launch_guard
+from .primitives import arccos
 
 STIFFNESS_COLUMNS = 15
 """eig K_tt (3), eig K_rr (3), cond K_tt, cond K_rr, cond S K S, stiffness along x, y, z, rx, ry, rz."""
@@ -568,10 +569,10 @@ def _rotation(roll, pitch, yaw, r):  # pragma: no cover - compiled
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _segment_distance(u, a, v, c, w):  # pragma: no cover - compiled
-    """The distance between segments p0 + s u and q0 + t v (s, t in [0, 1]) with a = u.u, c = v.v, w = p0 - q0.
+def _segment_distance_squared(u, a, v, c, w):  # pragma: no cover - compiled
+    """The squared distance between segments p0 + s u and q0 + t v (s, t in [0, 1]) with a = u.u, c = v.v, w = p0 - q0.
 
-    As :func:`parastiff.workspace.map_indices.segment_distances`; a leg's span and its square,
+    The square of :func:`parastiff.workspace.map_indices.segment_distances`; a leg's span and its square,
     and a pair's w, are computed once (a leg is in several pairs, its base in every pose).
     """
     b = u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
@@ -585,7 +586,7 @@ def _segment_distance(u, a, v, c, w):  # pragma: no cover - compiled
     g0 = w[0] + s * u[0] - t * v[0]
     g1 = w[1] + s * u[1] - t * v[1]
     g2 = w[2] + s * u[2] - t * v[2]
-    return np.sqrt(g0 * g0 + g1 * g1 + g2 * g2)
+    return g0 * g0 + g1 * g1 + g2 * g2
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -633,14 +634,15 @@ def leg_rows(base_points, platform_points, home_pose, poses, pairs, lengths, ang
             ly = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
             lz = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
             cos_platform = lx * local0[i, 0] + ly * local0[i, 1] + lz * local0[i, 2]
-            angles[p, i] = np.arccos(min(max(cos_base, -1.0), 1.0))
-            angles[p, n + i] = np.arccos(min(max(cos_platform, -1.0), 1.0))
-        clearance[p] = np.inf
+            angles[p, i] = arccos(min(max(cos_base, -1.0), 1.0))
+            angles[p, n + i] = arccos(min(max(cos_platform, -1.0), 1.0))
+        closest = np.inf  # the smallest squared distance: its square root is the smallest distance (sqrt is monotonic, correctly rounded)
         for k in range(pairs.shape[0]):
             i, j = pairs[k, 0], pairs[k, 1]
-            gap = _segment_distance(spans[i], squares[i], spans[j], squares[j], offsets[k])
-            if gap < clearance[p]:
-                clearance[p] = gap
+            gap = _segment_distance_squared(spans[i], squares[i], spans[j], squares[j], offsets[k])
+            if gap < closest:
+                closest = gap
+        clearance[p] = np.sqrt(closest)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
