@@ -3,7 +3,7 @@
 - :func:`stiffness_table`: from K of every pose (N x 6 x 6 [SI]) the columns of
   :data:`STIFFNESS_COLUMNS`: the eigenvalues of K_tt and K_rr (ascending, cyclic Jacobi
   to convergence: each to its own relative precision), their ratios, the condition number
-  of S K S (S scaling rotations by the characteristic length; Householder, then its extreme eigenvalues by Laguerre's iteration, QL where K is not positive definite) and the directional stiffness 1 / (K^-1)_jj (Cholesky,
+  of S K S (S scaling rotations by the characteristic length; Householder, eight poses at a time in SIMD lanes (:mod:`.compiled_lanes`), then its extreme eigenvalues by Laguerre's iteration from the last pose's (:data:`WARM_MARGIN`), QL where K is not positive definite) and the directional stiffness 1 / (K^-1)_jj (Cholesky,
   Gauss-Jordan with partial pivoting where K is not positive definite); a row of NaN where K holds a NaN or is singular.
 - :func:`leg_table`: from the legs' joint centres and N poses, every leg's length |A_i B_i|
   [m], every joint's deflection from its neutral axis [rad] (the leg's direction at home in

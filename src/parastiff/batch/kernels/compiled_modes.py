@@ -331,6 +331,55 @@ def _add_spread(spread, total):  # pragma: no cover - compiled
     total[5, 4] -= syz
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _platform_mass(roll, pitch, yaw, platform_mass, platform_first, platform_second, r, total):  # pragma: no cover - compiled
+    """The platform's spatial inertia about P at the pose's rotation into ``total`` (6 x 6, overwritten) and R = Rz Ry Rx into ``r``.
+
+    ``platform_mass`` [kg], ``platform_first`` its first moment (3, platform frame) [kg m],
+    ``platform_second`` its second moment about P (3 x 3, platform frame) [kg m^2].
+    """
+    cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
+    r[0, 0], r[0, 1], r[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
+    r[1, 0], r[1, 1], r[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
+    r[2, 0], r[2, 1], r[2, 2] = -sp, cp * sr, cp * cr
+    hx = r[0, 0] * platform_first[0] + r[0, 1] * platform_first[1] + r[0, 2] * platform_first[2]
+    hy = r[1, 0] * platform_first[0] + r[1, 1] * platform_first[1] + r[1, 2] * platform_first[2]
+    hz = r[2, 0] * platform_first[0] + r[2, 1] * platform_first[1] + r[2, 2] * platform_first[2]
+    for i in range(6):
+        for j in range(6):
+            total[i, j] = 0.0
+    for i in range(3):
+        total[i, i] = platform_mass
+    total[0, 4], total[0, 5], total[1, 3], total[1, 5], total[2, 3], total[2, 4] = hz, -hy, -hz, hx, hy, -hx  # -[h]x
+    total[4, 0], total[5, 0], total[3, 1], total[5, 1], total[3, 2], total[4, 2] = hz, -hy, -hz, hx, hy, -hx  # [h]x
+    for i in range(3):
+        for j in range(3):
+            value = 0.0
+            for k in range(3):
+                for m in range(3):
+                    value += r[i, k] * platform_second[k, m] * r[j, m]
+            total[3 + i, 3 + j] = value
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _add_reflected_mass(m_b, bx, by, bz, total):  # pragma: no cover - compiled
+    """``total`` += G^T M_B G, G = [I, -[b]x], of a leg's reflected mass ``m_b`` (3 x 3) at the platform point b = (``bx``, ``by``, ``bz``) [m]."""
+    skew = ((0.0, -bz, by), (bz, 0.0, -bx), (-by, bx, 0.0))
+    for i in range(3):
+        for j in range(3):
+            mb_skew = m_b[i, 0] * skew[0][j] + m_b[i, 1] * skew[1][j] + m_b[i, 2] * skew[2][j]  # M_B [b]x
+            skew_mb = skew[i][0] * m_b[0, j] + skew[i][1] * m_b[1, j] + skew[i][2] * m_b[2, j]  # [b]x M_B
+            total[i, j] += m_b[i, j]
+            total[i, 3 + j] -= mb_skew
+            total[3 + i, j] += skew_mb
+    for i in range(3):
+        for j in range(3):
+            value = 0.0
+            for k in range(3):
+                value += skew[i][k] * (m_b[k, 0] * skew[0][j] + m_b[k, 1] * skew[1][j] + m_b[k, 2] * skew[2][j])
+            total[3 + i, 3 + j] -= value
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def frequency_rows(
     poses, stiffness, base_points, local_points, home_lengths, projections, polynomial, gamma_factor, home_branch,
@@ -373,28 +422,7 @@ def frequency_rows(
             ready[lane] = False
         for lane in range(count):
             p = group + lane
-            roll, pitch, yaw = poses[p, 3], poses[p, 4], poses[p, 5]
-            cr, sr, cp, sp, cy, sy = np.cos(roll), np.sin(roll), np.cos(pitch), np.sin(pitch), np.cos(yaw), np.sin(yaw)
-            r[0, 0], r[0, 1], r[0, 2] = cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr
-            r[1, 0], r[1, 1], r[1, 2] = sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr
-            r[2, 0], r[2, 1], r[2, 2] = -sp, cp * sr, cp * cr
-            hx = r[0, 0] * platform_first[0] + r[0, 1] * platform_first[1] + r[0, 2] * platform_first[2]
-            hy = r[1, 0] * platform_first[0] + r[1, 1] * platform_first[1] + r[1, 2] * platform_first[2]
-            hz = r[2, 0] * platform_first[0] + r[2, 1] * platform_first[1] + r[2, 2] * platform_first[2]
-            for i in range(6):
-                for j in range(6):
-                    total[i, j] = 0.0
-            for i in range(3):
-                total[i, i] = platform_mass
-            total[0, 4], total[0, 5], total[1, 3], total[1, 5], total[2, 3], total[2, 4] = hz, -hy, -hz, hx, hy, -hx  # -[h]x
-            total[4, 0], total[5, 0], total[3, 1], total[5, 1], total[3, 2], total[4, 2] = hz, -hy, -hz, hx, hy, -hx  # [h]x
-            for i in range(3):
-                for j in range(3):
-                    value = 0.0
-                    for k in range(3):
-                        for m in range(3):
-                            value += r[i, k] * platform_second[k, m] * r[j, m]
-                    total[3 + i, 3 + j] = value
+            _platform_mass(poses[p, 3], poses[p, 4], poses[p, 5], platform_mass, platform_first, platform_second, r, total)
             spread[:] = 0.0  # sums of m_t, m_t b (3) and m_t b b^T (6) over the legs with a closed form
             for leg in range(n_limb):
                 for i in range(3):
@@ -410,20 +438,7 @@ def frequency_rows(
                     continue
                 _leg_angles(axis, projections[leg], polynomial[leg], gamma_factor[leg], home_branch[leg], trig)
                 _reflected_mass(chains, massive, leg, joint_counts[leg], virtual[leg], trig, stretch, tip, axis, m_b, scratch)
-                skew = ((0.0, -bz, by), (bz, 0.0, -bx), (-by, bx, 0.0))
-                for i in range(3):
-                    for j in range(3):
-                        mb_skew = m_b[i, 0] * skew[0][j] + m_b[i, 1] * skew[1][j] + m_b[i, 2] * skew[2][j]  # M_B [b]x
-                        skew_mb = skew[i][0] * m_b[0, j] + skew[i][1] * m_b[1, j] + skew[i][2] * m_b[2, j]  # [b]x M_B
-                        total[i, j] += m_b[i, j]
-                        total[i, 3 + j] -= mb_skew
-                        total[3 + i, j] += skew_mb
-                for i in range(3):
-                    for j in range(3):
-                        value = 0.0
-                        for k in range(3):
-                            value += skew[i][k] * (m_b[k, 0] * skew[0][j] + m_b[k, 1] * skew[1][j] + m_b[k, 2] * skew[2][j])
-                        total[3 + i, 3 + j] -= value
+                _add_reflected_mass(m_b, bx, by, bz, total)
             _add_spread(spread, total)
             for i in range(6):
                 for j in range(6):
