@@ -263,6 +263,40 @@ def test_f1_alone_over_a_grid_starts_from_the_last_pose_and_its_serial_rows_are_
     np.testing.assert_array_equal(head[:, 0], lowest[:300, 0])
 
 
+def test_a_pose_whose_reduced_matrix_has_a_zero_row_takes_the_scalar_reduction() -> None:
+    # Massless legs (closed forms of zero mass) and a platform whose inertia is diagonal, at poses
+    # without rotation: M_x = diag(m, m, m, I_1, I_2, I_3) exactly, so a diagonal K makes A =
+    # L^-1 K L^-T exactly diagonal: every row to reduce is zero, the lanes' reduction flags the
+    # pose, and the scalar one (which skips such rows) gives omega^2 = k_j / M_jj. Poses with a
+    # coupled K share the groups of eight; all against scipy's generalized eigh (1e-12).
+    pytest.importorskip("numba")
+    from scipy.linalg import eigh
+
+    from parastiff.batch.kernels.compiled_modes import frequencies
+    from parastiff.modes.batch import compiled_inputs
+
+    mech = parastiff.load("paper_6sps")
+    poses = np.tile(mech.home_pose.as_vector(), (12, 1))
+    poses[:, 0] += np.linspace(-0.01, 0.01, 12)
+    poses[:, 3:] = 0.0
+    rng = np.random.default_rng(3)
+    diagonal = np.diag([1e8, 2e8, 3e8, 1e5, 2e5, 3e5])
+    stiffness = np.array([diagonal if p % 4 == 3 else diagonal + 1e6 * (lambda c: c + c.T)(rng.normal(size=(6, 6))) for p in range(12)])
+    inputs = list(compiled_inputs(mech, poses, stiffness))
+    inputs[12] = np.tile([1.0, 0, 0, 0, 0, 0, 0, 0, 0], (inputs[12].shape[0], 1))  # massless legs by their closed form
+    mass = np.diag([2.0, 2.0, 2.0, 0.3, 0.4, 0.5])
+    inputs[13], inputs[14], inputs[15] = 2.0, np.zeros(3), np.array(mass[3:, 3:])
+    every, masses, singular = frequencies(tuple(inputs), 12)
+    lowest, _, _ = frequencies(tuple(inputs), 12, lowest_only=True)
+    assert not singular.any()
+    np.testing.assert_array_equal(masses, np.broadcast_to(mass, (12, 6, 6)))
+    for p in range(12):
+        reference = eigh(stiffness[p], mass, eigvals_only=True)
+        np.testing.assert_allclose(every[p], reference, rtol=1e-12)
+        np.testing.assert_allclose(lowest[p, 0], reference[0], rtol=1e-12)
+    np.testing.assert_allclose(every[3], np.sort(np.diag(diagonal) / np.diag(mass)), rtol=1e-15)  # the diagonal's ratios
+
+
 def test_a_massless_platform_is_singular_in_both_batches() -> None:
     pytest.importorskip("numba")
     mech = weightless(parastiff.load("hexapod_6ups"))
