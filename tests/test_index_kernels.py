@@ -186,9 +186,12 @@ def test_the_reduction_in_lanes_is_the_scalar_one_bit_for_bit_and_flags_a_zero_r
 
 def test_the_compiled_arc_cosine_is_the_c_librarys_to_one_ulp():
     # fdlibm's rational approximation in its three ranges (primitives.arccos, the joint angles of
-    # the legs' table) against numpy's arccos: at most 1 ulp apart (its own bound without fdlibm's
-    # split square root; 1 ulp measured), dense near 1 where a joint's small deflections are, and
-    # the ends and the ranges' borders exact or within that ulp.
+    # the legs' table) against the C library's acos through math.acos (scalar, the same on every
+    # x86 machine; numpy's arccos may take SVML's 4-ulp kernels on AVX-512): 1 ulp apart at most
+    # measured, 2 asserted (ours within 1 ulp, a C library's own rounding up to 1 more), dense near
+    # 1 where a joint's small deflections are; the ends exact.
+    import math
+
     import numba
 
     from parastiff.batch.kernels.primitives import arccos
@@ -203,8 +206,8 @@ def test_the_compiled_arc_cosine_is_the_c_librarys_to_one_ulp():
     x = np.concatenate([x, np.nextafter(0.5, 1.0) * np.array([1.0, -1.0]), np.nextafter(0.5, 0.0) * np.array([1.0, -1.0])])
     ours = np.empty_like(x)
     every(x, ours)
-    reference = np.arccos(x)
-    assert np.all(np.abs(ours - reference) <= np.spacing(reference))
+    reference = np.array([math.acos(v) for v in x.tolist()])
+    assert np.all(np.abs(ours - reference) <= 2.0 * np.spacing(reference))
     assert ours[x == 1.0][0] == 0.0 and ours[x == -1.0][0] == np.pi
 
 

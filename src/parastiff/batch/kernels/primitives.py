@@ -132,8 +132,8 @@ def arccos(x):  # pragma: no cover - compiled
     fdlibm's three ranges: |x| <= 0.5 pi/2 - asin x; x > 0.5 2 asin(sqrt((1 - x) / 2)); x < -0.5
     pi - 2 asin(sqrt((1 + x) / 2)), each asin s = s + s^3 R(s^2). Without fdlibm's split of the
     square root into high and low words (1 ulp instead of < 1): 2.3 times faster than np.arccos
-    in a compiled loop (5 ns against 12 on this project's AVX2 machine); 1 ulp at most against it
-    over 1.2 million points of [-1, 1], acos(1) = 0 and acos(-1) = pi exactly.
+    in a compiled loop (5 ns against 12 on this project's AVX2 machine); 1 ulp at most from the C
+    library's acos over 1.2 million points of [-1, 1], acos(1) = 0 and acos(-1) = pi exactly.
     """
     if x > 0.5:
         z = (1.0 - x) * 0.5
