@@ -306,29 +306,14 @@ def _add_spread(spread, total):  # pragma: no cover - compiled
     """``total`` += sum m_t G^T G = [[m I, -[h]x], [[h]x, tr(S) I - S]] from ``spread`` = (m, h = sum m_t b, S = sum m_t b b^T) of :func:`_add_closed_leg`."""
     m, hx, hy, hz = spread[0], spread[1], spread[2], spread[3]
     sxx, sxy, sxz, syy, syz, szz = spread[4], spread[5], spread[6], spread[7], spread[8], spread[9]
+    skew = ((0.0, -hz, hy), (hz, 0.0, -hx), (-hy, hx, 0.0))  # [h]x
+    moment = ((syy + szz, -sxy, -sxz), (-sxy, sxx + szz, -syz), (-sxz, -syz, sxx + syy))  # tr(S) I - S
     for i in range(3):
         total[i, i] += m
-    total[0, 4] += hz
-    total[0, 5] -= hy
-    total[1, 3] -= hz
-    total[1, 5] += hx
-    total[2, 3] += hy
-    total[2, 4] -= hx
-    total[4, 0] += hz
-    total[5, 0] -= hy
-    total[3, 1] -= hz
-    total[5, 1] += hx
-    total[3, 2] += hy
-    total[4, 2] -= hx
-    total[3, 3] += syy + szz
-    total[4, 4] += sxx + szz
-    total[5, 5] += sxx + syy
-    total[3, 4] -= sxy
-    total[4, 3] -= sxy
-    total[3, 5] -= sxz
-    total[5, 3] -= sxz
-    total[4, 5] -= syz
-    total[5, 4] -= syz
+        for j in range(3):
+            total[i, 3 + j] -= skew[i][j]
+            total[3 + i, j] += skew[i][j]
+            total[3 + i, 3 + j] += moment[i][j]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
